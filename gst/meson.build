@@ -1,0 +1,1 @@
+# The plugin arrives with the element issue; the build already requires GStreamer.

@@ -1,0 +1,83 @@
+// The WhyCode/WhyCon detector: threshold segmentation by flood fill, candidate tests, ellipse
+// from second moments, the inner-segment filter and the code reader.
+//
+// Stages for one candidate (see docs/method.md):
+//   dark seed -> fill the dark ring (lazy thresholding, span fill) -> size test
+//   -> fill the bright centre from the ring's centroid -> enclosure, area-ratio and
+//   concentricity tests -> ellipse of ring + centre (Eigen 2x2 eigen-decomposition)
+//   -> circularity test -> inner-segment filter -> ID and angle -> sub-pixel centre
+//   -> next threshold = mean of ring and centre brightness.
+//
+// Pixels are classified only when a scan or a fill reaches them, and the label buffer is stamped
+// with a pass number instead of being cleared, so a marker found near its last position costs
+// O(marker area) whatever the frame size. The caller's image is never written.
+#pragma once
+
+#include "whycomb/code_reader.h"
+#include "whycomb/detection.h"
+#include "whycomb/detector_params.h"
+#include "whycomb/image_view.h"
+#include "whycomb/segment.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace whycomb {
+
+// Where to look first: the last known state of a marker.
+struct SearchHint {
+    double x = 0, y = 0;  // last centre, px
+    double radius = 0;    // last outer semi-major axis, px
+    int threshold = -1;   // last successful threshold, -1 = unknown
+};
+
+// Work counters of the last detect() call: what the search touched, and why candidates failed.
+struct DetectorStats {
+    std::int64_t pixels_classified = 0;  // threshold comparisons (each reads one pixel)
+    std::int64_t pixels_filled = 0;      // pixels added to segments
+    std::int64_t passes = 0;             // threshold passes (local or full frame)
+    std::int64_t full_frame_passes = 0;
+    std::int64_t candidates = 0;         // dark segments examined as rings
+    std::int64_t rejected_size = 0, rejected_no_centre = 0, rejected_area_ratio = 0,
+                 rejected_concentricity = 0, rejected_circularity = 0, rejected_inner_filter = 0,
+                 rejected_radius = 0, rejected_duplicate = 0;
+    std::int64_t accepted = 0;
+    void clear() { *this = DetectorStats{}; }
+};
+
+class CircleDetector {
+public:
+    explicit CircleDetector(const DetectorParams& params = {});
+    ~CircleDetector();
+    CircleDetector(CircleDetector&&) noexcept;
+    CircleDetector& operator=(CircleDetector&&) noexcept;
+
+    const DetectorParams& params() const;
+    // Throws std::invalid_argument on values out of range (bits, tolerances, counts).
+    void set_params(const DetectorParams& params);
+
+    // Finds up to params().max_markers markers into `out` (cleared first). Each hint is searched
+    // locally first; the whole frame is scanned only while markers are still missing. Empty or
+    // degenerate images give no detection.
+    void detect(const ImageView& image, const std::vector<SearchHint>& hints,
+                std::vector<Detection>& out);
+    std::vector<Detection> detect(const ImageView& image, const std::vector<SearchHint>& hints = {});
+
+    // Local search only: around the hint, at its threshold and then the sweep. No full frame.
+    bool detect_near(const ImageView& image, const SearchHint& hint, Detection& out);
+
+    const DetectorStats& stats() const;
+
+    // The threshold the next full-frame search starts from (image units).
+    int global_threshold() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Checks the parameters; returns an empty string when valid, else what is wrong.
+std::string validate(const DetectorParams& params);
+
+}  // namespace whycomb

@@ -1,0 +1,34 @@
+// Reads a WhyCode marker's ID and orientation from its code teeth.
+//
+// The code annulus (0.343 R .. 0.6 R) is sampled on several concentric ellipses scaled from the
+// outer one, so an affine (tilted) view reads the same as a frontal one. The half-cell lattice
+// phase comes from the edge energy at the half-cell frequency; each bit is then the sign of the
+// brightness difference between its two halves, and the word is matched against every ID and
+// rotation of the necklace table (maximum correlation), so one noisy half-cell degrades the
+// confidence instead of the ID.
+#pragma once
+
+#include "whycomb/detection.h"
+#include "whycomb/image_view.h"
+#include "whycomb/necklace.h"
+
+namespace whycomb {
+
+struct CodeReading {
+    int id = 0;             // 0 when the read was not confident
+    double angle = 0;       // radians, image coordinates; direction of the marker's +x axis
+    double confidence = 0;  // 0..1
+};
+
+class CodeReader {
+public:
+    explicit CodeReader(int bits, int min_hamming = 1);
+    const Necklace& necklace() const { return necklace_; }
+    // Samples outside the image are skipped; too few samples give id 0.
+    CodeReading read(const ImageView& image, const Ellipse& outer) const;
+
+private:
+    Necklace necklace_;
+};
+
+}  // namespace whycomb

@@ -1,0 +1,31 @@
+// What the detector reports for one marker.
+#pragma once
+
+#include <cstdint>
+
+namespace whycomb {
+
+// An ellipse in image coordinates (pixel-centre convention, see image_view.h).
+struct Ellipse {
+    double x = 0, y = 0;   // centre, px
+    double a = 0, b = 0;   // semi-major and semi-minor axes, px (a >= b)
+    double axis_angle = 0; // direction of the major axis, radians in image coordinates
+};
+
+struct Detection {
+    Ellipse outer;            // the whole marker (black disc), from the filled disc's moments
+    double x = 0, y = 0;      // sub-pixel centre, px (refined when enabled; else outer.x/y)
+    int id = 0;               // 1..N from the necklace table; 0 when no code was read
+    double angle = 0;         // marker orientation, radians, image coordinates (x right, y down)
+    double id_confidence = 0; // 0..1: decision margin of the code reader
+    double radius() const { return outer.a; }  // outer semi-major axis, px
+
+    // Diagnostics of the segmentation, useful for tuning and for the sidecar outputs.
+    int threshold = 0;             // the segmentation threshold that found it (image units)
+    double inner_d = 0;            // Eq. 2 of the paper in our normalisation (see inner_filter.h)
+    double contrast = 0;           // (mean white - mean black) / full scale
+    std::int64_t outer_pixels = 0; // pixels of the dark ring segment (with the code teeth)
+    std::int64_t inner_pixels = 0; // pixels of the bright centre segment
+};
+
+}  // namespace whycomb

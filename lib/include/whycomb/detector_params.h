@@ -1,0 +1,67 @@
+// Tunables of the WhyCode/WhyCon detector. Each says what it does, its unit and its trade-off;
+// the element's property blurbs and docs/method.md mirror these texts. Defaults come from the
+// measurements in docs/method.md.
+#pragma once
+
+#include "whycomb/marker_geometry.h"
+
+namespace whycomb {
+
+struct DetectorParams {
+    // Marker family and code length. Markers of another family are not detected.
+    MarkerFamily family = MarkerFamily::WhyCode;
+    // WhyCode code bits (2..8). More bits give more IDs but need larger markers to decode.
+    int bits = 2;
+    // Minimum Hamming distance of the ID table (1 = all aperiodic words, as the reference default).
+    int min_hamming = 1;
+
+    // Most markers reported per frame. The search stops once this many are found.
+    int max_markers = 1;
+
+    // Smallest pixel count of either segment (ring, centre). Lower finds tinier markers but
+    // examines more noise blobs.
+    int min_segment_pixels = 8;
+    // Largest outer semi-axis considered, px. Bounds the work spent on large dark regions
+    // and rejects comb structures bigger than any marker. 0 = image size.
+    double max_radius = 0;
+
+    // Area-ratio test: |N_ring / (expected_ratio * N_centre) - 1| must stay below this.
+    // Larger tolerates blur and heavy tilt on small markers; smaller rejects more blobs.
+    double area_ratio_tolerance = 0.5;
+    // Concentricity test on the centroids of the centre segment and the filled disc:
+    // |offset| <= abs + ratio * outer diameter, per axis. WhyCode's code teeth move the centre
+    // segment's centroid by up to 0.16 R, so the ratio cannot go much below 0.1.
+    double concentricity_abs_px = 1.5;
+    double concentricity_ratio = 0.12;
+    // Circularity of ring and centre together: |pi*a*b / N - 1| below this (Eq. 5 of the
+    // WhyCon paper). Small markers are digitised coarsely and need more tolerance.
+    double circularity_tolerance = 0.12;
+
+    // The inner-segment false-positive filter (paper Sec. III-B; see inner_filter.h).
+    bool inner_filter = true;
+    // Accepted range of d, the squared canonical radius of the centre segment's outermost pixel.
+    // 0 selects the family's measured default (see docs/method.md).
+    double inner_d_min = 0;
+    double inner_d_max = 0;
+    // Markers whose outer semi-major axis (the radius, unchanged by tilt) is below this are
+    // rejected, px (paper: 10). Lower keeps smaller markers; higher rejects more small debris.
+    double min_radius = 5.0;
+
+    // Read the ID and orientation from the code teeth (WhyCode only).
+    bool decode_id = true;
+    // Replace the binary centroid by an edge-weighted sub-pixel centre. Costs O(marker area).
+    bool subpixel_refine = true;
+
+    // Thresholds tried in one frame before giving up (the adaptive sweep of the reference tries
+    // one per frame). More recovers faster from lighting changes; each try of a full-frame
+    // search costs one pass over the image.
+    int threshold_attempts = 4;
+    // A tracked marker is first searched in a window of this many outer radii around its last
+    // position before the whole frame is scanned.
+    double local_window_radii = 3.0;
+    // Pixel step of the full-frame scan for seeds. 0 = automatic from min_radius (the ring of
+    // the smallest accepted marker is always hit). 1 scans every pixel.
+    int scan_step = 0;
+};
+
+}  // namespace whycomb

@@ -1,0 +1,512 @@
+#include "whycomb/circle_detector.h"
+
+#include "whycomb/inner_filter.h"
+#include "whycomb/marker_geometry.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace whycomb {
+namespace {
+
+// Label word: pass number in the high 14 bits, segment colour in the low 2 bits. A pixel whose
+// pass number is not the current one is unclassified, so starting a pass clears nothing.
+constexpr std::uint16_t kDark = 1, kBright = 2;
+constexpr int kEpochShift = 2;
+constexpr std::uint16_t kMaxEpoch = (1u << (16 - kEpochShift)) - 1;
+
+struct Box {
+    int x0, y0, x1, y1;  // inclusive
+};
+
+// The van der Corput-like sweep of the reference detectors: 1/2, 1/4, 3/4, 1/8, 3/8, ...
+double sweep_fraction(int n) {
+    int div = 1;
+    while (div * 2 <= n + 1) div *= 2;
+    const double step = 1.0 / div;
+    return step * ((n + 1) - div) + step / 2;
+}
+
+}  // namespace
+
+struct CircleDetector::Impl {
+    DetectorParams p;
+    CodeReader reader{2, 1};
+    DetectorStats stats;
+
+    std::vector<std::uint16_t> labels;
+    int W = 0, H = 0;
+    std::uint16_t epoch = 0;
+    std::vector<Run> runs;
+    std::vector<Run> stack;
+    std::vector<Detection> found;
+
+    int global_threshold = -1;  // -1: not yet known
+    int sweep_index = 0;
+
+    explicit Impl(const DetectorParams& params) { configure(params); }
+
+    void configure(const DetectorParams& params) {
+        const std::string err = validate(params);
+        if (!err.empty()) throw std::invalid_argument(err);
+        const bool rebuild = params.bits != p.bits || params.min_hamming != p.min_hamming ||
+                             reader.necklace().bits() != params.bits;
+        p = params;
+        if (rebuild) reader = CodeReader(p.bits, p.min_hamming);
+    }
+
+    void prepare(int w, int h) {
+        if (w != W || h != H) {
+            W = w;
+            H = h;
+            labels.assign(static_cast<std::size_t>(W) * H, 0);
+            epoch = 0;
+        }
+    }
+
+    void begin_pass() {
+        if (epoch == kMaxEpoch) {  // wrap: the only full clear, once per 16383 passes
+            std::fill(labels.begin(), labels.end(), 0);
+            epoch = 0;
+        }
+        ++epoch;
+        ++stats.passes;
+    }
+
+    double max_radius() const {
+        return p.max_radius > 0 ? p.max_radius : 0.5 * std::max(W, H);
+    }
+
+    // ---- segmentation ---------------------------------------------------------------------
+
+    template <class Pixel>
+    struct Fill {
+        Segment seg;
+        double value_sum = 0;
+    };
+
+    // Span flood fill of the 4-connected region of one colour around (sx, sy). Stops early (and
+    // marks the segment incomplete) when a run leaves `box` or the size exceeds `max_pixels`;
+    // runs are kept only when `keep_runs`.
+    template <class Pixel>
+    Fill<Pixel> fill(const ImageViewT<Pixel>& img, int sx, int sy, bool dark, int thr, const Box& box,
+                     double max_pixels, bool keep_runs) {
+        Fill<Pixel> f;
+        Segment& s = f.seg;
+        s.min_x = s.max_x = sx;
+        s.min_y = s.max_y = sy;
+        s.run_begin = s.run_end = runs.size();
+        const std::uint16_t stamp = static_cast<std::uint16_t>((epoch << kEpochShift) | (dark ? kDark : kBright));
+        const int t = thr;
+        auto fillable = [&](const Pixel* row, const std::uint16_t* lrow, int x) {
+            if ((lrow[x] >> kEpochShift) == epoch) return false;
+            ++stats.pixels_classified;
+            return dark ? int(row[x]) < t : int(row[x]) >= t;
+        };
+        // Fills the run through (x, y), known fillable; returns false to abort.
+        auto take_run = [&](int x, int y) {
+            const Pixel* row = img.row(y);
+            std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(y) * W;
+            int l = x, r = x;
+            while (l > 0 && fillable(row, lrow, l - 1)) --l;
+            while (r < W - 1 && fillable(row, lrow, r + 1)) ++r;
+            double vs = 0;
+            for (int i = l; i <= r; ++i) {
+                lrow[i] = stamp;
+                vs += row[i];
+            }
+            f.value_sum += vs;
+            const Run run{y, l, r};
+            s.m.add_run(run);
+            stats.pixels_filled += r - l + 1;
+            s.min_x = std::min(s.min_x, l);
+            s.max_x = std::max(s.max_x, r);
+            s.min_y = std::min(s.min_y, y);
+            s.max_y = std::max(s.max_y, y);
+            if (keep_runs) runs.push_back(run);
+            stack.push_back(run);
+            if (l < box.x0 || r > box.x1 || y < box.y0 || y > box.y1 || s.m.n > max_pixels) {
+                s.complete = false;
+                return false;
+            }
+            return true;
+        };
+
+        stack.clear();
+        {
+            const Pixel* row = img.row(sy);
+            const std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(sy) * W;
+            if (!fillable(row, lrow, sx)) {
+                s.m = Moments{};
+                return f;
+            }
+        }
+        bool ok = take_run(sx, sy);
+        while (ok && !stack.empty()) {
+            const Run cur = stack.back();
+            stack.pop_back();
+            for (int ny = cur.y - 1; ny <= cur.y + 1 && ok; ny += 2) {
+                if (ny < 0 || ny >= H) continue;
+                const Pixel* row = img.row(ny);
+                const std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(ny) * W;
+                for (int x = cur.x0; x <= cur.x1 && ok; ++x) {
+                    if (!fillable(row, lrow, x)) continue;
+                    ok = take_run(x, ny);
+                    x = stack.empty() ? x : std::max(x, stack.back().x1 + 1);
+                }
+            }
+        }
+        if (keep_runs) s.run_end = runs.size();
+        return f;
+    }
+
+    // ---- candidate examination ------------------------------------------------------------
+
+    static Ellipse ellipse_of(const Moments& m) {
+        Eigen::Matrix2d c;
+        c << m.cxx(), m.cxy(), m.cxy(), m.cyy();
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(c);
+        const Eigen::Vector2d l = es.eigenvalues();  // ascending
+        const Eigen::Vector2d major = es.eigenvectors().col(1);
+        Ellipse e;
+        e.x = m.cx();
+        e.y = m.cy();
+        // A filled ellipse with semi-axes a, b has covariance eigenvalues a^2/4 and b^2/4.
+        e.a = 2.0 * std::sqrt(std::max(l(1), 0.0));
+        e.b = 2.0 * std::sqrt(std::max(l(0), 0.0));
+        e.axis_angle = std::atan2(major(1), major(0));
+        return e;
+    }
+
+    bool is_duplicate(double x, double y) const {
+        for (const Detection& d : found) {
+            const double dx = x - d.x, dy = y - d.y;
+            if (dx * dx + dy * dy < d.outer.a * d.outer.a) return true;
+        }
+        return false;
+    }
+
+    // Examines the dark segment `ring` as a marker's ring; on success fills `out`.
+    template <class Pixel>
+    bool examine(const ImageViewT<Pixel>& img, const ImageView& any, const Fill<Pixel>& ring, int thr,
+                 Detection& out) {
+        ++stats.candidates;
+        const Segment& o = ring.seg;
+        const double min_px = p.min_segment_pixels;
+        if (!o.complete || o.m.n < min_px) { ++stats.rejected_size; return false; }
+        const double diameter = std::max(o.width(), o.height());
+        if (diameter > 2.0 * max_radius() + 2.0) { ++stats.rejected_size; return false; }
+        if (diameter < 1.6 * p.min_radius) { ++stats.rejected_radius; return false; }
+        if (o.width() < 3 || o.height() < 3) { ++stats.rejected_size; return false; }
+
+        const double ocx = o.m.cx(), ocy = o.m.cy();
+        if (is_duplicate(ocx, ocy)) { ++stats.rejected_duplicate; return false; }
+
+        // The bright centre, filled from the ring's centroid; it must stay inside the ring.
+        const int sx = static_cast<int>(std::lround(ocx)), sy = static_cast<int>(std::lround(ocy));
+        if (sx <= o.min_x || sx >= o.max_x || sy <= o.min_y || sy >= o.max_y) {
+            ++stats.rejected_no_centre;
+            return false;
+        }
+        const double f_in = inner_area_fraction(p.family);
+        const double expected_ratio = (1.0 - f_in) / f_in;  // ring pixels per centre pixel
+        const Box inside{o.min_x + 1, o.min_y + 1, o.max_x - 1, o.max_y - 1};
+        const std::size_t runs_mark = runs.size();
+        const Fill<Pixel> centre =
+            fill(img, sx, sy, false, thr, inside, 2.0 * o.m.n / expected_ratio + 16, true);
+        const Segment& in = centre.seg;
+        auto reject = [&](std::int64_t& counter) {
+            runs.resize(runs_mark);
+            ++counter;
+            return false;
+        };
+        if (in.m.n == 0 || !in.complete) return reject(stats.rejected_no_centre);
+        if (in.m.n < std::max(3.0, min_px * 0.3)) return reject(stats.rejected_size);
+
+        const double q = o.m.n / (expected_ratio * in.m.n);
+        if (std::abs(q - 1.0) > p.area_ratio_tolerance) return reject(stats.rejected_area_ratio);
+
+        Moments disc = o.m;
+        disc += in.m;
+        const Ellipse e = ellipse_of(disc);
+        if (!(e.b > 0.5)) return reject(stats.rejected_size);
+
+        const double tol = p.concentricity_abs_px + p.concentricity_ratio * 2.0 * e.a;
+        if (std::abs(in.m.cx() - e.x) > tol || std::abs(in.m.cy() - e.y) > tol)
+            return reject(stats.rejected_concentricity);
+
+        const double kappa = M_PI * e.a * e.b / disc.n;
+        if (std::abs(kappa - 1.0) > p.circularity_tolerance) return reject(stats.rejected_circularity);
+
+        const double d = inner_segment_d(runs, in, e);
+        if (p.inner_filter) {
+            const FilterVerdict v = apply_inner_filter(p, d, e);
+            if (v == FilterVerdict::RadiusTooSmall) return reject(stats.rejected_radius);
+            if (v != FilterVerdict::Accepted) return reject(stats.rejected_inner_filter);
+        } else if (e.a < p.min_radius) {
+            return reject(stats.rejected_radius);
+        }
+        runs.resize(runs_mark);
+
+        out = Detection{};
+        out.outer = e;
+        out.x = e.x;
+        out.y = e.y;
+        out.inner_d = d;
+        out.outer_pixels = static_cast<std::int64_t>(o.m.n);
+        out.inner_pixels = static_cast<std::int64_t>(in.m.n);
+        const double mean_dark = ring.value_sum / o.m.n;
+        const double mean_bright = centre.value_sum / in.m.n;
+        out.contrast = (mean_bright - mean_dark) / any.max_value();
+        out.threshold = static_cast<int>(std::lround(0.5 * (mean_dark + mean_bright)));
+        if (p.subpixel_refine) refine_centre(img, mean_dark, mean_bright, out);
+        if (p.family == MarkerFamily::WhyCode && p.decode_id) {
+            Ellipse centred = e;
+            centred.x = out.x;
+            centred.y = out.y;
+            const CodeReading cr = reader.read(any, centred);
+            out.id = cr.id;
+            out.angle = cr.angle;
+            out.id_confidence = cr.confidence;
+        } else {
+            out.angle = e.axis_angle;
+        }
+        ++stats.accepted;
+        return true;
+    }
+
+    // Edge-weighted centroid: pixels well inside the disc weigh 1, pixels in a band around its
+    // edge weigh their estimated dark coverage, pixels outside 0. Removes most of the
+    // binarisation noise of the plain centroid; skipped when it disagrees (occluded edge).
+    template <class Pixel>
+    void refine_centre(const ImageViewT<Pixel>& img, double dark, double bright, Detection& det) {
+        const Ellipse& e = det.outer;
+        const double span = bright - dark;
+        if (!(span > 0)) return;
+        const double band = 1.5;  // px either side of the edge
+        const double c = std::cos(e.axis_angle), s = std::sin(e.axis_angle);
+        const double reach = e.a + band + 1;
+        const int x0 = std::max(0, static_cast<int>(std::floor(e.x - reach)));
+        const int x1 = std::min(W - 1, static_cast<int>(std::ceil(e.x + reach)));
+        const int y0 = std::max(0, static_cast<int>(std::floor(e.y - reach)));
+        const int y1 = std::min(H - 1, static_cast<int>(std::ceil(e.y + reach)));
+        if (x0 > e.x - e.a - band || x1 < e.x + e.a + band || y0 > e.y - e.a - band ||
+            y1 < e.y + e.a + band)
+            return;  // the edge band leaves the image
+        const double inv_span = 1.0 / span;
+        double sw = 0, swx = 0, swy = 0;
+        for (int y = y0; y <= y1; ++y) {
+            const Pixel* row = img.row(y);
+            const double dy = y - e.y;
+            for (int x = x0; x <= x1; ++x) {
+                const double dx = x - e.x;
+                const double u = (c * dx + s * dy) / e.a, v = (-s * dx + c * dy) / e.b;
+                const double rho = std::sqrt(u * u + v * v);
+                // Distance to the edge along the local radius, approximated in px.
+                const double r_px = rho > 1e-9 ? std::hypot(dx, dy) / rho : e.b;
+                const double dist = (rho - 1.0) * r_px;
+                double w;
+                if (dist < -band) w = 1.0;
+                else if (dist > band) continue;
+                else w = std::clamp((bright - row[x]) * inv_span, 0.0, 1.0);
+                sw += w;
+                swx += w * x;
+                swy += w * y;
+            }
+        }
+        if (!(sw > 0)) return;
+        const double rx = swx / sw, ry = swy / sw;
+        if (std::hypot(rx - e.x, ry - e.y) > 0.1 * e.b + 0.3) return;
+        det.x = rx;
+        det.y = ry;
+        stats.pixels_classified += static_cast<std::int64_t>(x1 - x0 + 1) * (y1 - y0 + 1);
+    }
+
+    // ---- searches ---------------------------------------------------------------------------
+
+    template <class Pixel>
+    bool try_seed(const ImageViewT<Pixel>& img, const ImageView& any, int x, int y, int thr, const Box& box,
+                  Detection& out) {
+        const Fill<Pixel> ring = fill(img, x, y, true, thr, box, 1e18, false);
+        if (ring.seg.m.n == 0) return false;
+        return examine(img, any, ring, thr, out);
+    }
+
+    // One pass at `thr` over `box`: the row walk from (hx, hy) first, then a raster scan.
+    template <class Pixel>
+    int scan(const ImageViewT<Pixel>& img, const ImageView& any, int thr, const Box& box, int step,
+             bool walk, double hx, double hy, double walk_len, int wanted) {
+        begin_pass();
+        int got = 0;
+        Detection det;
+        if (walk) {
+            const int y = static_cast<int>(std::lround(hy));
+            const int xs = static_cast<int>(std::lround(hx));
+            if (y >= box.y0 && y <= box.y1) {
+                const Pixel* row = img.row(y);
+                const std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(y) * W;
+                const int xe = std::min(box.x1, xs + static_cast<int>(walk_len));
+                for (int x = std::max(xs, box.x0); x <= xe; ++x) {
+                    ++stats.pixels_classified;
+                    if (int(row[x]) >= thr || (lrow[x] >> kEpochShift) == epoch) continue;
+                    if (try_seed(img, any, x, y, thr, box, det)) {
+                        found.push_back(det);
+                        if (++got >= wanted) return got;
+                    }
+                    break;  // the first dark pixel belongs to the ring if the marker is there
+                }
+            }
+        }
+        for (int y = box.y0; y <= box.y1; y += step) {
+            const Pixel* row = img.row(y);
+            const std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(y) * W;
+            for (int x = box.x0; x <= box.x1; x += step) {
+                ++stats.pixels_classified;
+                if (int(row[x]) >= thr || (lrow[x] >> kEpochShift) == epoch) continue;
+                if (try_seed(img, any, x, y, thr, box, det)) {
+                    found.push_back(det);
+                    if (++got >= wanted) return got;
+                }
+            }
+        }
+        return got;
+    }
+
+    int full_step() const {
+        if (p.scan_step > 0) return p.scan_step;
+        // The ring of the smallest accepted marker is 0.4 * min_radius wide; a grid finer than
+        // that always lands in it.
+        return std::max(1, static_cast<int>(std::floor(0.3 * p.min_radius)));
+    }
+
+    template <class Pixel>
+    bool near(const ImageViewT<Pixel>& img, const ImageView& any, const SearchHint& h) {
+        const double r = std::max(h.radius, p.min_radius);
+        const double half = p.local_window_radii * r + 2;
+        const Box box{std::max(0, static_cast<int>(std::floor(h.x - half))),
+                      std::max(0, static_cast<int>(std::floor(h.y - half))),
+                      std::min(W - 1, static_cast<int>(std::ceil(h.x + half))),
+                      std::min(H - 1, static_cast<int>(std::ceil(h.y + half)))};
+        if (box.x0 > box.x1 || box.y0 > box.y1) return false;
+        int thr = h.threshold >= 0 ? h.threshold : global_threshold;
+        if (thr < 0) thr = (any.max_value() + 1) / 2;
+        if (scan(img, any, thr, box, 1, true, h.x, h.y, 2.0 * r + 2, 1)) return true;
+        // Other thresholds from the window's own range: lighting may have changed locally.
+        int lo = any.max_value(), hi = 0;
+        for (int y = box.y0; y <= box.y1; ++y) {
+            const Pixel* row = img.row(y);
+            for (int x = box.x0; x <= box.x1; ++x) {
+                lo = std::min(lo, int(row[x]));
+                hi = std::max(hi, int(row[x]));
+            }
+        }
+        stats.pixels_classified += static_cast<std::int64_t>(box.x1 - box.x0 + 1) * (box.y1 - box.y0 + 1);
+        static constexpr double kFractions[] = {0.5, 0.35, 0.65, 0.25, 0.75};
+        for (int k = 0; k < std::min(p.threshold_attempts, 5); ++k) {
+            const int t = lo + static_cast<int>(std::lround(kFractions[k] * (hi - lo)));
+            if (t == thr || hi - lo < 8) continue;
+            if (scan(img, any, t, box, 1, true, h.x, h.y, 2.0 * r + 2, 1)) return true;
+        }
+        return false;
+    }
+
+    template <class Pixel>
+    void full(const ImageViewT<Pixel>& img, const ImageView& any, int wanted) {
+        const Box box{0, 0, W - 1, H - 1};
+        for (int attempt = 0; attempt < p.threshold_attempts && wanted > 0; ++attempt) {
+            int thr;
+            if (attempt == 0 && global_threshold >= 0) {
+                thr = global_threshold;
+            } else {
+                thr = static_cast<int>(std::lround(sweep_fraction(sweep_index) * (any.max_value() + 1)));
+                sweep_index = (sweep_index + 1) % 31;  // 1/2 .. 31/32
+            }
+            ++stats.full_frame_passes;
+            wanted -= scan(img, any, thr, box, full_step(), false, 0, 0, 0, wanted);
+        }
+    }
+
+    template <class Pixel>
+    void detect(const ImageViewT<Pixel>& img, const ImageView& any, const std::vector<SearchHint>& hints) {
+        for (const SearchHint& h : hints) {
+            if (static_cast<int>(found.size()) >= p.max_markers) break;
+            if (!(h.x >= 0 && h.y >= 0 && h.x < W && h.y < H)) continue;
+            near(img, any, h);
+        }
+        const int missing = p.max_markers - static_cast<int>(found.size());
+        if (missing > 0) full(img, any, missing);
+        if (!found.empty()) {
+            // The next full search starts from the threshold that worked.
+            global_threshold = found.front().threshold;
+            sweep_index = 0;
+        }
+    }
+};
+
+std::string validate(const DetectorParams& p) {
+    if (p.bits < geometry::kMinBits || p.bits > geometry::kMaxBits)
+        return "bits must be " + std::to_string(geometry::kMinBits) + ".." + std::to_string(geometry::kMaxBits) +
+               ", got " + std::to_string(p.bits);
+    if (p.min_hamming < 1 || p.min_hamming > p.bits) return "min_hamming must be 1..bits";
+    if (p.max_markers < 1 || p.max_markers > 1024) return "max_markers must be 1..1024";
+    if (p.min_segment_pixels < 1) return "min_segment_pixels must be >= 1";
+    if (p.max_radius < 0) return "max_radius must be >= 0";
+    if (!(p.area_ratio_tolerance > 0)) return "area_ratio_tolerance must be > 0";
+    if (p.concentricity_abs_px < 0 || p.concentricity_ratio < 0) return "concentricity tolerances must be >= 0";
+    if (!(p.circularity_tolerance > 0)) return "circularity_tolerance must be > 0";
+    if (p.inner_d_min < 0 || p.inner_d_max < 0 || (p.inner_d_max > 0 && p.inner_d_min > p.inner_d_max))
+        return "inner range must satisfy 0 <= min <= max";
+    if (p.min_radius < 0) return "min_radius must be >= 0";
+    if (p.threshold_attempts < 1 || p.threshold_attempts > 32) return "threshold_attempts must be 1..32";
+    if (!(p.local_window_radii >= 1.0)) return "local_window_radii must be >= 1";
+    if (p.scan_step < 0) return "scan_step must be >= 0";
+    return {};
+}
+
+CircleDetector::CircleDetector(const DetectorParams& params) : impl_(std::make_unique<Impl>(params)) {}
+CircleDetector::~CircleDetector() = default;
+CircleDetector::CircleDetector(CircleDetector&&) noexcept = default;
+CircleDetector& CircleDetector::operator=(CircleDetector&&) noexcept = default;
+
+const DetectorParams& CircleDetector::params() const { return impl_->p; }
+void CircleDetector::set_params(const DetectorParams& params) { impl_->configure(params); }
+const DetectorStats& CircleDetector::stats() const { return impl_->stats; }
+int CircleDetector::global_threshold() const { return impl_->global_threshold; }
+
+void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint>& hints,
+                            std::vector<Detection>& out) {
+    Impl& m = *impl_;
+    m.stats.clear();
+    m.found.clear();
+    out.clear();
+    if (image.empty() || image.width < 3 || image.height < 3) return;
+    m.prepare(image.width, image.height);
+    if (image.format == PixelFormat::Gray8) m.detect(image.as8(), image, hints);
+    else m.detect(image.as16(), image, hints);
+    out = m.found;
+}
+
+std::vector<Detection> CircleDetector::detect(const ImageView& image, const std::vector<SearchHint>& hints) {
+    std::vector<Detection> out;
+    detect(image, hints, out);
+    return out;
+}
+
+bool CircleDetector::detect_near(const ImageView& image, const SearchHint& hint, Detection& out) {
+    Impl& m = *impl_;
+    m.stats.clear();
+    m.found.clear();
+    if (image.empty() || image.width < 3 || image.height < 3) return false;
+    m.prepare(image.width, image.height);
+    bool ok;
+    if (image.format == PixelFormat::Gray8) ok = m.near(image.as8(), image, hint);
+    else ok = m.near(image.as16(), image, hint);
+    if (ok) out = m.found.front();
+    return ok;
+}
+
+}  // namespace whycomb

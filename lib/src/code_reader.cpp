@@ -1,0 +1,147 @@
+#include "whycomb/code_reader.h"
+
+#include "whycomb/marker_geometry.h"
+
+#include <array>
+#include <cmath>
+#include <complex>
+#include <vector>
+
+namespace whycomb {
+namespace {
+
+constexpr int kSamplesPerHalfCell = 24;
+constexpr int kRadii = 3;
+// Radii across the code annulus (fractions of R), kept away from its edges, which blur and
+// threshold shifts move.
+constexpr std::array<double, kRadii> kRadiusFractions = {0.41, 0.47, 0.53};
+// Below this decision margin (fraction of the ring contrast) a reading is reported as id 0.
+constexpr double kMinConfidence = 0.15;
+
+template <class Pixel>
+bool bilinear(const ImageViewT<Pixel>& img, double x, double y, double& out) {
+    if (x < 0 || y < 0 || x > img.width - 1 || y > img.height - 1) return false;
+    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+    const int x1 = x0 + 1 < img.width ? x0 + 1 : x0, y1 = y0 + 1 < img.height ? y0 + 1 : y0;
+    const double fx = x - x0, fy = y - y0;
+    const Pixel* r0 = img.row(y0);
+    const Pixel* r1 = img.row(y1);
+    out = (r0[x0] * (1 - fx) + r0[x1] * fx) * (1 - fy) + (r1[x0] * (1 - fx) + r1[x1] * fx) * fy;
+    return true;
+}
+
+template <class Pixel>
+CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, const Ellipse& e) {
+    const int bits = necklace.bits();
+    const int halves = 2 * bits;
+    const int n = halves * kSamplesPerHalfCell;
+    // Point of the marker circle at angle t (radians, image sense) maps through the ellipse:
+    // p = c + a cos(t) u + b sin(t) v, with v = u turned +90 deg, so the affine map keeps
+    // handedness and t runs like an image angle.
+    const double ux = std::cos(e.axis_angle), uy = std::sin(e.axis_angle);
+    const double vx = -uy, vy = ux;
+
+    thread_local std::vector<double> signal;
+    signal.assign(static_cast<std::size_t>(n), 0.0);
+    int valid = 0;
+    for (int k = 0; k < n; ++k) {
+        // Walk towards decreasing image angle: the order in which the bits are printed.
+        const double t = -2.0 * M_PI * k / n;
+        const double ct = std::cos(t), st = std::sin(t);
+        double sum = 0;
+        int cnt = 0;
+        for (double f : kRadiusFractions) {
+            const double px = e.x + f * (e.a * ct * ux + e.b * st * vx);
+            const double py = e.y + f * (e.a * ct * uy + e.b * st * vy);
+            double s;
+            if (bilinear(img, px, py, s)) { sum += s; ++cnt; }
+        }
+        if (cnt == kRadii) { signal[static_cast<std::size_t>(k)] = sum / cnt; ++valid; }
+        else signal[static_cast<std::size_t>(k)] = NAN;
+    }
+    CodeReading out;
+    if (valid < n) return out;  // part of the code is outside the image
+
+    // Half-cell boundary phase: edge energy at one cycle per half-cell.
+    std::complex<double> z = 0;
+    for (int k = 0; k < n; ++k) {
+        const double g = std::abs(signal[(k + 1) % n] - signal[(k + n - 1) % n]);
+        z += g * std::polar(1.0, 2.0 * M_PI * (k + 0.0) / kSamplesPerHalfCell);
+    }
+    // Boundaries sit at sample positions phase + j*K (fractional).
+    double phase = std::arg(z) / (2.0 * M_PI) * kSamplesPerHalfCell;
+    if (phase < 0) phase += kSamplesPerHalfCell;
+
+    // Mean brightness of the middle half of each half-cell.
+    std::array<double, 2 * 16> h{};
+    double lo = 1e300, hi = -1e300;
+    for (int j = 0; j < halves; ++j) {
+        const double start = phase + j * kSamplesPerHalfCell;
+        double sum = 0;
+        int cnt = 0;
+        for (int q = kSamplesPerHalfCell / 4; q < 3 * kSamplesPerHalfCell / 4; ++q) {
+            const int k = static_cast<int>(std::floor(start + q + 0.5)) % n;
+            sum += signal[static_cast<std::size_t>(k)];
+            ++cnt;
+        }
+        h[static_cast<std::size_t>(j)] = sum / cnt;
+        lo = std::min(lo, h[static_cast<std::size_t>(j)]);
+        hi = std::max(hi, h[static_cast<std::size_t>(j)]);
+    }
+    const double contrast = hi - lo;
+    if (!(contrast > 0)) return out;
+
+    // For both cell alignments p, soft bits d_m = first half - second half (positive = bit 1);
+    // correlate with every ID at every rotation.
+    double best = -1e300, second = -1e300;
+    int best_id = 0, best_rot = 0, best_p = 0;
+    for (int p = 0; p < 2; ++p) {
+        std::array<double, 16> d{};
+        for (int m = 0; m < bits; ++m)
+            d[static_cast<std::size_t>(m)] =
+                (h[static_cast<std::size_t>((2 * m + p) % halves)] -
+                 h[static_cast<std::size_t>((2 * m + 1 + p) % halves)]) / contrast;
+        for (int id = 1; id <= necklace.count(); ++id) {
+            const std::uint32_t c = necklace.word(id);
+            for (int r = 0; r < bits; ++r) {
+                // Read cell m holds canonical cell (m + r) mod bits.
+                double score = 0;
+                for (int m = 0; m < bits; ++m) {
+                    const bool bit = (c >> (bits - 1 - (m + r) % bits)) & 1u;
+                    score += bit ? d[static_cast<std::size_t>(m)] : -d[static_cast<std::size_t>(m)];
+                }
+                if (score > best) {
+                    second = best;
+                    best = score; best_id = id; best_rot = r; best_p = p;
+                } else if (score > second) {
+                    second = score;
+                }
+            }
+        }
+    }
+    // Half the score gap to the runner-up hypothesis (any other ID, rotation or cell alignment):
+    // for a competitor one bit away it is that bit's half-cell contrast, 1 for a clean code.
+    const double margin = 0.5 * (best - second);
+    out.confidence = std::max(0.0, std::min(1.0, margin));
+    // Canonical cell 0 starts where read cell (-r mod bits) starts.
+    const int cell0 = (bits - best_rot) % bits;
+    const double start_sample = phase + (2 * cell0 + best_p) * kSamplesPerHalfCell;
+    const double t0 = -2.0 * M_PI * start_sample / n;
+    const double dx = e.a * std::cos(t0) * ux + e.b * std::sin(t0) * vx;
+    const double dy = e.a * std::cos(t0) * uy + e.b * std::sin(t0) * vy;
+    out.angle = std::atan2(dy, dx);
+    out.id = out.confidence >= kMinConfidence ? best_id : 0;
+    return out;
+}
+
+}  // namespace
+
+CodeReader::CodeReader(int bits, int min_hamming) : necklace_(bits, min_hamming) {}
+
+CodeReading CodeReader::read(const ImageView& image, const Ellipse& outer) const {
+    if (image.empty() || !(outer.a > 0) || !(outer.b > 0)) return {};
+    if (image.format == PixelFormat::Gray8) return read_impl(necklace_, image.as8(), outer);
+    return read_impl(necklace_, image.as16(), outer);
+}
+
+}  // namespace whycomb

@@ -1,0 +1,2 @@
+gtest_dep = dependency('gtest', main : true)
+subdir('unit')
