@@ -1,5 +1,7 @@
 whycomb_inc = include_directories('include')
 
+# The tracking library: plain C++17 over caller-owned pixels; Eigen for the small linear
+# algebra, no GStreamer and no OpenCV.
 whycomb_sources = files(
   'src/marker_geometry.cpp',
   'src/necklace.cpp',
@@ -7,14 +9,42 @@ whycomb_sources = files(
   'src/code_reader.cpp',
   'src/circle_detector.cpp',
   'src/marker_renderer.cpp',
+  'src/conv_tracker.cpp',
+  'src/tracker.cpp',
 )
+subdir('src/synth')   # appends the synthetic comb and hive renderer
+subdir('src/eval')    # appends the evaluation metrics
 
-# The tracking library: plain C++17, no GStreamer, no OpenCV in its core.
 libwhycomb = static_library('whycomb', whycomb_sources,
   include_directories : whycomb_inc,
   dependencies : [eigen_dep],
-  cpp_args : ['-D_USE_MATH_DEFINES'],
   pic : true)
 
 whycomb_dep = declare_dependency(link_with : libwhycomb, include_directories : whycomb_inc,
   dependencies : [eigen_dep])
+
+# File and plot I/O for the tools and tests (OpenCV).
+whycomb_io_sources = files('io/frame_source.cpp')
+subdir('io')          # appends more I/O sources
+libwhycomb_io = static_library('whycomb_io', whycomb_io_sources,
+  include_directories : [whycomb_inc, include_directories('io')],
+  dependencies : [whycomb_dep, opencv_dep],
+  pic : true)
+whycomb_io_dep = declare_dependency(link_with : libwhycomb_io,
+  include_directories : include_directories('io'),
+  dependencies : [whycomb_dep, opencv_dep])
+
+whycomb_tool_sources = files(
+  'tools/whycomb_main.cpp',
+  'tools/detector_options.cpp',
+  'tools/cmd_detect.cpp',
+  'tools/cmd_track.cpp',
+  'tools/cmd_filter_study.cpp',
+  'tools/cmd_marker.cpp',
+  'tools/cmd_synth.cpp',
+  'tools/cmd_eval.cpp',
+)
+whycomb_exe = executable('whycomb', whycomb_tool_sources,
+  include_directories : include_directories('tools'),
+  dependencies : [whycomb_io_dep, threads_dep],
+  install : true)

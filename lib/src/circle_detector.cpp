@@ -431,14 +431,15 @@ struct CircleDetector::Impl {
     }
 
     template <class Pixel>
-    void detect(const ImageViewT<Pixel>& img, const ImageView& any, const std::vector<SearchHint>& hints) {
+    void detect(const ImageViewT<Pixel>& img, const ImageView& any, const std::vector<SearchHint>& hints,
+                bool full_frame) {
         for (const SearchHint& h : hints) {
             if (static_cast<int>(found.size()) >= p.max_markers) break;
             if (!(h.x >= 0 && h.y >= 0 && h.x < W && h.y < H)) continue;
             near(img, any, h);
         }
         const int missing = p.max_markers - static_cast<int>(found.size());
-        if (missing > 0) full(img, any, missing);
+        if (missing > 0 && full_frame) full(img, any, missing);
         if (!found.empty()) {
             // The next full search starts from the threshold that worked.
             global_threshold = found.front().threshold;
@@ -478,15 +479,15 @@ const DetectorStats& CircleDetector::stats() const { return impl_->stats; }
 int CircleDetector::global_threshold() const { return impl_->global_threshold; }
 
 void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint>& hints,
-                            std::vector<Detection>& out) {
+                            std::vector<Detection>& out, bool full_frame) {
     Impl& m = *impl_;
     m.stats.clear();
     m.found.clear();
     out.clear();
     if (image.empty() || image.width < 3 || image.height < 3) return;
     m.prepare(image.width, image.height);
-    if (image.format == PixelFormat::Gray8) m.detect(image.as8(), image, hints);
-    else m.detect(image.as16(), image, hints);
+    if (image.format == PixelFormat::Gray8) m.detect(image.as8(), image, hints, full_frame);
+    else m.detect(image.as16(), image, hints, full_frame);
     out = m.found;
 }
 

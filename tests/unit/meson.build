@@ -1,4 +1,6 @@
-unit_tests = executable('unit_tests',
-  files('test_necklace.cpp', 'test_detector.cpp'),
-  dependencies : [whycomb_dep, gtest_dep, threads_dep])
-test('unit', unit_tests, timeout : 600)
+unit_sources = files('test_necklace.cpp', 'test_detector.cpp')
+subdir('synth')   # appends synth tests
+subdir('eval')    # appends evaluation tests
+unit_tests = executable('unit_tests', unit_sources,
+  dependencies : [whycomb_dep, whycomb_io_dep, gtest_dep, threads_dep])
+test('unit', unit_tests, timeout : 900)

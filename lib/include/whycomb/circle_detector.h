@@ -58,10 +58,10 @@ public:
     void set_params(const DetectorParams& params);
 
     // Finds up to params().max_markers markers into `out` (cleared first). Each hint is searched
-    // locally first; the whole frame is scanned only while markers are still missing. Empty or
-    // degenerate images give no detection.
+    // locally first; the whole frame is scanned only while markers are still missing and
+    // `full_frame` allows it. Empty or degenerate images give no detection.
     void detect(const ImageView& image, const std::vector<SearchHint>& hints,
-                std::vector<Detection>& out);
+                std::vector<Detection>& out, bool full_frame = true);
     std::vector<Detection> detect(const ImageView& image, const std::vector<SearchHint>& hints = {});
 
     // Local search only: around the hint, at its threshold and then the sweep. No full frame.

@@ -1,0 +1,98 @@
+// The queen tracker: per-frame results from the detector, the convolution tracker or their
+// fusion (the WhyComb method, paper Fig. 7), with an honest state per followed marker.
+//
+// One Tracker follows up to `max_markers` markers through a sequence of frames. process() takes a
+// view of the frame (zero copy) and returns the frame's result; the tracker keeps its buffers
+// between frames, so steady-state processing does not allocate.
+#pragma once
+
+#include "whycomb/circle_detector.h"
+#include "whycomb/detector_params.h"
+#include "whycomb/image_view.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace whycomb {
+
+enum class Method {
+    WhyCode,      // detector and filter only
+    Convolution,  // convolution tracker only, initialised by the first detection (paper baseline)
+    WhyComb,      // detections re-initialise the convolution tracker; honest `lost` state
+};
+const char* to_string(Method m);
+bool parse_method(const std::string& s, Method& out);
+
+enum class TrackState {
+    Detected,  // the detector found and accepted the marker in this frame
+    Tracked,   // the convolution tracker followed it from the last position
+    Lost,      // no trustworthy position in this frame
+};
+const char* to_string(TrackState s);
+
+struct TrackerParams {
+    Method method = Method::WhyComb;
+    DetectorParams detector;
+    // Follow only the marker with this ID (1..N); 0 follows any marker.
+    int target_id = 0;
+    // Markers followed at once (slots in the result). The detector's max_markers is raised to it.
+    int max_markers = 1;
+    // Convolution search window half-size, in marker radii around the predicted position.
+    double search_window = 2.0;
+    // Zero-mean normalised correlation below which the convolution tracker does not accept a
+    // match (0..1). Higher declares `lost` sooner under occlusion; lower drifts onto the comb.
+    double min_correlation = 0.55;
+    // Frames a marker may stay `tracked` without any detection before it is declared `lost`.
+    // Bounds the drift of a fully hidden marker.
+    int lost_after = 25;
+};
+// Empty when valid, else what is wrong.
+std::string validate(const TrackerParams& params);
+
+struct MarkerResult {
+    int slot = 0;                 // 0..max_markers-1, stable while the marker is followed
+    int id = 0;                   // code ID, 0 when not read (yet)
+    TrackState state = TrackState::Lost;
+    double x = 0, y = 0;          // centre, px (pixel-centre convention); meaningless when lost
+    double angle = 0;             // orientation, radians, image coordinates
+    double a = 0, b = 0;          // outer semi-axes, px
+    double axis_angle = 0;        // major axis direction, radians
+    double confidence = 0;        // 0..1: detection quality, or the correlation when tracked
+    int frames_since_detection = 0;
+};
+
+struct FrameResult {
+    std::uint64_t frame = 0;          // counts from 0 since the last reset
+    Method method = Method::WhyComb;
+    std::vector<MarkerResult> markers;  // one per slot in use, in slot order
+};
+
+class Tracker {
+public:
+    explicit Tracker(const TrackerParams& params = {});
+    ~Tracker();
+    Tracker(Tracker&&) noexcept;
+    Tracker& operator=(Tracker&&) noexcept;
+
+    const TrackerParams& params() const;
+    // Applies new parameters; throws std::invalid_argument when invalid. Tracks survive
+    // changes that keep their meaning (thresholds, windows); a new family, code length or
+    // method resets them.
+    void set_params(const TrackerParams& params);
+
+    // Processes the next frame. A frame of another size than the last one resets the tracks.
+    const FrameResult& process(const ImageView& frame);
+    // Forgets all tracks and restarts frame numbering (seek, flush, discontinuity).
+    void reset();
+
+    const FrameResult& last() const;
+    const DetectorStats& detector_stats() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace whycomb

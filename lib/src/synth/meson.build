@@ -1,0 +1,2 @@
+# Sources of the synthetic comb and hive renderer (lib/include/whycomb/synth_*.h).
+whycomb_sources += files()

@@ -1,0 +1,281 @@
+#include "whycomb/tracker.h"
+
+#include "whycomb/conv_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace whycomb {
+
+const char* to_string(Method m) {
+    switch (m) {
+    case Method::WhyCode: return "whycode";
+    case Method::Convolution: return "convolution";
+    case Method::WhyComb: return "whycomb";
+    }
+    return "?";
+}
+
+bool parse_method(const std::string& s, Method& out) {
+    if (s == "whycode") { out = Method::WhyCode; return true; }
+    if (s == "convolution") { out = Method::Convolution; return true; }
+    if (s == "whycomb") { out = Method::WhyComb; return true; }
+    return false;
+}
+
+const char* to_string(TrackState s) {
+    switch (s) {
+    case TrackState::Detected: return "detected";
+    case TrackState::Tracked: return "tracked";
+    case TrackState::Lost: return "lost";
+    }
+    return "?";
+}
+
+std::string validate(const TrackerParams& p) {
+    std::string e = validate(p.detector);
+    if (!e.empty()) return e;
+    if (p.target_id < 0) return "target_id must be >= 0";
+    if (p.max_markers < 1 || p.max_markers > 64) return "max_markers must be 1..64";
+    if (!(p.search_window >= 0.5 && p.search_window <= 20)) return "search_window must be 0.5..20 radii";
+    if (!(p.min_correlation >= 0 && p.min_correlation <= 1)) return "min_correlation must be 0..1";
+    if (p.lost_after < 0) return "lost_after must be >= 0";
+    return {};
+}
+
+namespace {
+
+// One followed marker: the paper's position buffer plus the convolution kernel.
+struct Slot {
+    bool active = false;      // has ever been initialised by a detection (and not dropped)
+    MarkerResult r;           // last result
+    double vx = 0, vy = 0;    // velocity, px per frame
+    double last_x = 0, last_y = 0;
+    int threshold = -1;
+    ConvTracker conv;
+    int lost_frames = 0;      // consecutive lost frames
+};
+
+}  // namespace
+
+struct Tracker::Impl {
+    TrackerParams p;
+    CircleDetector detector;
+    std::vector<Slot> slots;
+    FrameResult result;
+    std::uint64_t frame = 0;
+    int width = 0, height = 0;
+    std::vector<SearchHint> hints;
+    std::vector<Detection> dets;
+    std::vector<char> used;
+
+    explicit Impl(const TrackerParams& params) : p(checked(params)), detector(detector_params(p)) {
+        slots.resize(static_cast<std::size_t>(p.max_markers));
+    }
+
+    static TrackerParams checked(const TrackerParams& params) {
+        const std::string e = validate(params);
+        if (!e.empty()) throw std::invalid_argument(e);
+        return params;
+    }
+
+    static DetectorParams detector_params(const TrackerParams& p) {
+        DetectorParams d = p.detector;
+        // With a target ID, look for a few candidates so other markers do not hide the queen.
+        d.max_markers = std::max(d.max_markers, p.target_id > 0 ? p.max_markers + 2 : p.max_markers);
+        return d;
+    }
+
+    void reset() {
+        for (Slot& s : slots) s = Slot{};
+        frame = 0;
+        result = FrameResult{};
+    }
+
+    void configure(const TrackerParams& params) {
+        checked(params);
+        const bool incompatible = params.method != p.method || params.detector.family != p.detector.family ||
+                                  params.detector.bits != p.detector.bits || params.max_markers != p.max_markers ||
+                                  params.target_id != p.target_id;
+        p = params;
+        detector.set_params(detector_params(p));
+        if (incompatible) {
+            slots.assign(static_cast<std::size_t>(p.max_markers), Slot{});
+        }
+    }
+
+    bool id_acceptable(int id) const { return p.target_id == 0 || id == p.target_id || id == 0; }
+
+    void accept_detection(Slot& s, int slot_index, const Detection& d) {
+        const bool had_position = s.active && s.r.state != TrackState::Lost;
+        const double px = s.r.x, py = s.r.y;
+        s.active = true;
+        s.r.slot = slot_index;
+        if (d.id != 0) s.r.id = d.id;
+        s.r.state = TrackState::Detected;
+        s.r.x = d.x;
+        s.r.y = d.y;
+        s.r.angle = d.angle;
+        s.r.a = d.outer.a;
+        s.r.b = d.outer.b;
+        s.r.axis_angle = d.outer.axis_angle;
+        s.r.confidence = std::clamp(0.5 + 0.5 * d.id_confidence, 0.0, 1.0);
+        if (p.detector.family == MarkerFamily::WhyCon || !p.detector.decode_id) s.r.confidence = 1.0;
+        s.r.frames_since_detection = 0;
+        s.threshold = d.threshold;
+        s.lost_frames = 0;
+        update_velocity(s, had_position, px, py);
+        // Each accepted detection re-initialises the convolution kernel (paper Fig. 7); the
+        // convolution baseline keeps its first kernel.
+        if (p.method != Method::Convolution || !s.conv.initialised()) s.conv.init(d.outer, p.detector.family);
+    }
+
+    void update_velocity(Slot& s, bool had_position, double px, double py) {
+        if (had_position) {
+            const double k = 0.5;  // smoothing of the motion model
+            s.vx = k * (s.r.x - px) + (1 - k) * s.vx;
+            s.vy = k * (s.r.y - py) + (1 - k) * s.vy;
+        } else {
+            s.vx = s.vy = 0;
+        }
+    }
+
+    void predict(const Slot& s, double& x, double& y) const {
+        x = s.r.x + s.vx;
+        y = s.r.y + s.vy;
+    }
+
+    void set_lost(Slot& s) {
+        s.r.state = TrackState::Lost;
+        s.r.confidence = 0;
+        s.vx = s.vy = 0;
+        ++s.lost_frames;
+    }
+
+    const FrameResult& process(const ImageView& img) {
+        if (img.width != width || img.height != height) {
+            if (width != 0) reset();
+            width = img.width;
+            height = img.height;
+        }
+        result.frame = frame++;
+        result.method = p.method;
+        result.markers.clear();
+
+        // Where to look first: each active slot's predicted position.
+        hints.clear();
+        bool any_tracked_well = false;
+        for (Slot& s : slots) {
+            if (!s.active) continue;
+            SearchHint h;
+            predict(s, h.x, h.y);
+            h.radius = s.r.a;
+            h.threshold = s.threshold;
+            hints.push_back(h);
+            if (s.r.state != TrackState::Lost) any_tracked_well = true;
+        }
+        const bool all_active = std::all_of(slots.begin(), slots.end(), [](const Slot& s) { return s.active; });
+
+        dets.clear();
+        const bool use_detector = p.method != Method::Convolution || !all_active;
+        if (use_detector && !img.empty()) {
+            // While every followed marker is held, a local search suffices; the whole frame is
+            // scanned when one is missing or lost.
+            const bool need_full = !all_active || !any_tracked_well ||
+                                   std::any_of(slots.begin(), slots.end(), [](const Slot& s) {
+                                       return s.active && s.r.state == TrackState::Lost;
+                                   });
+            detector.detect(img, hints, dets, need_full || p.method == Method::WhyCode);
+        }
+        used.assign(dets.size(), 0);
+
+        // Associate detections with slots: by ID when both are known, else the nearest one
+        // within the search window.
+        for (std::size_t si = 0; si < slots.size(); ++si) {
+            Slot& s = slots[si];
+            if (!s.active) continue;
+            double px, py;
+            predict(s, px, py);
+            const double gate = (p.search_window + 1.0) * std::max(s.r.a, p.detector.min_radius);
+            int best = -1;
+            double best_d = 1e300;
+            for (std::size_t k = 0; k < dets.size(); ++k) {
+                if (used[k] || !id_acceptable(dets[k].id)) continue;
+                if (s.r.id != 0 && dets[k].id != 0 && dets[k].id != s.r.id) continue;
+                const double d = std::hypot(dets[k].x - px, dets[k].y - py);
+                const bool ok = d <= gate || s.r.state == TrackState::Lost || p.method == Method::WhyCode;
+                if (ok && d < best_d) { best_d = d; best = static_cast<int>(k); }
+            }
+            if (best >= 0 && !(p.method == Method::Convolution && s.conv.initialised())) {
+                used[static_cast<std::size_t>(best)] = 1;
+                accept_detection(s, static_cast<int>(si), dets[static_cast<std::size_t>(best)]);
+                continue;
+            }
+            track_without_detection(s, img);
+        }
+        // Unassigned detections start free slots (a target ID must match when it is known).
+        for (std::size_t k = 0; k < dets.size(); ++k) {
+            if (used[k] || !id_acceptable(dets[k].id)) continue;
+            if (p.target_id > 0 && dets[k].id != p.target_id) continue;
+            for (std::size_t si = 0; si < slots.size(); ++si)
+                if (!slots[si].active) {
+                    used[k] = 1;
+                    slots[si].r = MarkerResult{};
+                    accept_detection(slots[si], static_cast<int>(si), dets[k]);
+                    break;
+                }
+        }
+        for (const Slot& s : slots)
+            if (s.active) result.markers.push_back(s.r);
+        return result;
+    }
+
+    void track_without_detection(Slot& s, const ImageView& img) {
+        const double px0 = s.r.x, py0 = s.r.y;
+        if (p.method == Method::WhyCode || !s.conv.initialised() || img.empty()) {
+            set_lost(s);
+            return;
+        }
+        if (p.method == Method::WhyComb &&
+            (s.r.state == TrackState::Lost || s.r.frames_since_detection >= p.lost_after)) {
+            // An honest tracker stays lost until the detector finds the marker again.
+            s.r.frames_since_detection++;
+            set_lost(s);
+            return;
+        }
+        double px, py;
+        predict(s, px, py);
+        const double half = p.search_window * std::max(s.conv.shape().a, 2.0);
+        const ConvMatch m = s.conv.match(img, px, py, half);
+        s.r.frames_since_detection++;
+        if (!m.valid) {
+            set_lost(s);
+            return;
+        }
+        if (p.method == Method::WhyComb && m.score < p.min_correlation) {
+            set_lost(s);
+            return;
+        }
+        s.r.state = TrackState::Tracked;
+        s.r.x = m.x;
+        s.r.y = m.y;
+        s.r.confidence = std::clamp(m.score, 0.0, 1.0);
+        s.lost_frames = 0;
+        update_velocity(s, true, px0, py0);
+    }
+};
+
+Tracker::Tracker(const TrackerParams& params) : impl_(std::make_unique<Impl>(params)) {}
+Tracker::~Tracker() = default;
+Tracker::Tracker(Tracker&&) noexcept = default;
+Tracker& Tracker::operator=(Tracker&&) noexcept = default;
+
+const TrackerParams& Tracker::params() const { return impl_->p; }
+void Tracker::set_params(const TrackerParams& params) { impl_->configure(params); }
+const FrameResult& Tracker::process(const ImageView& frame) { return impl_->process(frame); }
+void Tracker::reset() { impl_->reset(); }
+const FrameResult& Tracker::last() const { return impl_->result; }
+const DetectorStats& Tracker::detector_stats() const { return impl_->detector.stats(); }
+
+}  // namespace whycomb

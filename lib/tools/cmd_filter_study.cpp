@@ -1,0 +1,9 @@
+// Placeholder until the subcommand lands.
+#include "commands.h"
+
+#include <cstdio>
+
+int whycomb::cli::cmd_filter_study(int, char**) {
+    std::fprintf(stderr, "whycomb: command not built yet\n");
+    return 1;
+}

@@ -1,0 +1,43 @@
+#include "detector_options.h"
+
+#include "whycomb/circle_detector.h"
+
+namespace whycomb::cli {
+
+std::set<std::string> detector_option_names() {
+    return {"bits", "family", "max-markers", "min-radius", "max-radius", "inner-range-min", "inner-range-max",
+            "threshold-attempts", "hamming"};
+}
+
+std::string detector_option_help() {
+    return "  --family whycode|whycon   marker family (default whycode)\n"
+           "  --bits N              WhyCode code bits, 2..8 (default 2)\n"
+           "  --hamming N           minimum Hamming distance of the ID table (default 1)\n"
+           "  --max-markers N       markers per image/frame\n"
+           "  --min-radius PX       smallest accepted marker radius, px (default 5)\n"
+           "  --max-radius PX       largest marker radius considered, px (default: no limit)\n"
+           "  --inner-range-min D   inner-segment filter, lower bound of d (default per family)\n"
+           "  --inner-range-max D   inner-segment filter, upper bound of d (default per family)\n"
+           "  --threshold-attempts N  thresholds tried per image when nothing is found (default 4)\n"
+           "  --no-filter           disable the inner-segment filter\n";
+}
+
+DetectorParams detector_params_from(const Args& a) {
+    DetectorParams p;
+    if (a.has("family") && !parse_family(a.str("family"), p.family))
+        throw std::invalid_argument("option --family: expected whycode or whycon, got '" + a.str("family") + "'");
+    p.bits = static_cast<int>(a.integer("bits", p.bits));
+    p.min_hamming = static_cast<int>(a.integer("hamming", p.min_hamming));
+    p.max_markers = static_cast<int>(a.integer("max-markers", p.max_markers));
+    p.min_radius = a.num("min-radius", p.min_radius);
+    p.max_radius = a.num("max-radius", p.max_radius);
+    p.inner_d_min = a.num("inner-range-min", p.inner_d_min);
+    p.inner_d_max = a.num("inner-range-max", p.inner_d_max);
+    p.threshold_attempts = static_cast<int>(a.integer("threshold-attempts", p.threshold_attempts));
+    if (a.flag("no-filter")) p.inner_filter = false;
+    const std::string err = validate(p);
+    if (!err.empty()) throw std::invalid_argument(err);
+    return p;
+}
+
+}  // namespace whycomb::cli

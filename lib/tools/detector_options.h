@@ -1,0 +1,18 @@
+// Detector options shared by the subcommands that detect (detect, track, eval).
+#pragma once
+
+#include "args.h"
+
+#include "whycomb/detector_params.h"
+
+#include <set>
+#include <string>
+
+namespace whycomb::cli {
+
+std::set<std::string> detector_option_names();
+std::string detector_option_help();
+// Throws std::invalid_argument naming the option on bad values.
+DetectorParams detector_params_from(const Args& args);
+
+}  // namespace whycomb::cli
