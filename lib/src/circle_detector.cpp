@@ -190,6 +190,31 @@ struct CircleDetector::Impl {
         return false;
     }
 
+    // On small blurred markers the ring's centroid can miss the few bright core pixels (the code
+    // teeth pull it sideways); take the brightest unlabelled pixel within a quarter of the ring's
+    // size instead.
+    template <class Pixel>
+    bool bright_seed(const ImageViewT<Pixel>& img, int thr, const Segment& o, int& sx, int& sy) {
+        auto bright_free = [&](int x, int y) {
+            return (labels[static_cast<std::size_t>(y) * W + x] >> kEpochShift) != epoch && int(img.row(y)[x]) >= thr;
+        };
+        ++stats.pixels_classified;
+        if (bright_free(sx, sy)) return true;
+        const int r = std::max(1, std::min(o.width(), o.height()) / 8);
+        int best = -1, bx = sx, by = sy;
+        for (int y = std::max(o.min_y + 1, sy - r); y <= std::min(o.max_y - 1, sy + r); ++y)
+            for (int x = std::max(o.min_x + 1, sx - r); x <= std::min(o.max_x - 1, sx + r); ++x) {
+                ++stats.pixels_classified;
+                if (!bright_free(x, y)) continue;
+                const int v = img.row(y)[x];
+                if (v > best) { best = v; bx = x; by = y; }
+            }
+        if (best < 0) return false;
+        sx = bx;
+        sy = by;
+        return true;
+    }
+
     // Examines the dark segment `ring` as a marker's ring; on success fills `out`.
     template <class Pixel>
     bool examine(const ImageViewT<Pixel>& img, const ImageView& any, const Fill<Pixel>& ring, int thr,
@@ -207,8 +232,12 @@ struct CircleDetector::Impl {
         if (is_duplicate(ocx, ocy)) { ++stats.rejected_duplicate; return false; }
 
         // The bright centre, filled from the ring's centroid; it must stay inside the ring.
-        const int sx = static_cast<int>(std::lround(ocx)), sy = static_cast<int>(std::lround(ocy));
+        int sx = static_cast<int>(std::lround(ocx)), sy = static_cast<int>(std::lround(ocy));
         if (sx <= o.min_x || sx >= o.max_x || sy <= o.min_y || sy >= o.max_y) {
+            ++stats.rejected_no_centre;
+            return false;
+        }
+        if (!bright_seed(img, thr, o, sx, sy)) {
             ++stats.rejected_no_centre;
             return false;
         }
@@ -257,6 +286,9 @@ struct CircleDetector::Impl {
         out.x = e.x;
         out.y = e.y;
         out.inner_d = d;
+        out.area_ratio = q;
+        out.circularity = kappa;
+        out.centre_offset = std::hypot(in.m.cx() - e.x, in.m.cy() - e.y) / e.a;
         out.outer_pixels = static_cast<std::int64_t>(o.m.n);
         out.inner_pixels = static_cast<std::int64_t>(in.m.n);
         const double mean_dark = ring.value_sum / o.m.n;
@@ -268,7 +300,7 @@ struct CircleDetector::Impl {
             Ellipse centred = e;
             centred.x = out.x;
             centred.y = out.y;
-            const CodeReading cr = reader.read(any, centred);
+            const CodeReading cr = reader.read(any, centred, mean_bright - mean_dark);
             out.id = cr.id;
             out.angle = cr.angle;
             out.id_confidence = cr.confidence;

@@ -31,7 +31,8 @@ bool bilinear(const ImageViewT<Pixel>& img, double x, double y, double& out) {
 }
 
 template <class Pixel>
-CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, const Ellipse& e) {
+CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, const Ellipse& e,
+                      double reference) {
     const int bits = necklace.bits();
     const int halves = 2 * bits;
     const int n = halves * kSamplesPerHalfCell;
@@ -88,8 +89,8 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
         lo = std::min(lo, h[static_cast<std::size_t>(j)]);
         hi = std::max(hi, h[static_cast<std::size_t>(j)]);
     }
-    const double contrast = hi - lo;
-    if (!(contrast > 0)) return out;
+    const double contrast = reference > 0 ? reference : hi - lo;
+    if (!(contrast > 0) || !(hi > lo)) return out;
 
     // For both cell alignments p, soft bits d_m = first half - second half (positive = bit 1);
     // correlate with every ID at every rotation.
@@ -138,10 +139,10 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
 
 CodeReader::CodeReader(int bits, int min_hamming) : necklace_(bits, min_hamming) {}
 
-CodeReading CodeReader::read(const ImageView& image, const Ellipse& outer) const {
+CodeReading CodeReader::read(const ImageView& image, const Ellipse& outer, double contrast) const {
     if (image.empty() || !(outer.a > 0) || !(outer.b > 0)) return {};
-    if (image.format == PixelFormat::Gray8) return read_impl(necklace_, image.as8(), outer);
-    return read_impl(necklace_, image.as16(), outer);
+    if (image.format == PixelFormat::Gray8) return read_impl(necklace_, image.as8(), outer, contrast);
+    return read_impl(necklace_, image.as16(), outer, contrast);
 }
 
 }  // namespace whycomb

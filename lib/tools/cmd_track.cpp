@@ -1,9 +1,87 @@
-// Placeholder until the subcommand lands.
+// whycomb track: per-frame tracking of a sequence, one CSV row per frame (per followed marker).
+#include "args.h"
 #include "commands.h"
+#include "detector_options.h"
+#include "frame_source.h"
+#include "progress.h"
+#include "track_csv.h"
 
+#include "whycomb/tracker.h"
+
+#include <chrono>
 #include <cstdio>
+#include <fstream>
 
-int whycomb::cli::cmd_track(int, char**) {
-    std::fprintf(stderr, "whycomb: command not built yet\n");
-    return 1;
+namespace whycomb::cli {
+
+namespace {
+
+void usage(std::FILE* f) {
+    std::fprintf(f,
+                 "usage: whycomb track [--method whycode|convolution|whycomb] [--target-id K] [options] INPUT --csv OUT\n\n"
+                 "INPUT is a directory of images (sorted by name), a printf-style pattern (frames/%%05d.png)\n"
+                 "or a video file. OUT gets a header line and one row per frame and followed marker:\n"
+                 "  %s\n"
+                 "frame counts from 0 in input order; x, y are empty when state is lost.\n\n"
+                 "tracking options:\n"
+                 "  --method M            whycode (detector only), convolution (paper baseline) or whycomb (default)\n"
+                 "  --target-id K         follow only the marker with this ID (default 0: any)\n"
+                 "  --markers N           markers followed at once (default 1)\n"
+                 "  --search-window R     convolution search half-window, in marker radii (default %.1f)\n"
+                 "  --min-correlation C   lowest accepted correlation of the convolution tracker (default %.2f)\n"
+                 "  --lost-after N        frames tracked without a detection before `lost` (default %d)\n"
+                 "  --quiet               no progress bar\n\n"
+                 "detector options:\n%s",
+                 track_csv_header(), TrackerParams{}.search_window, TrackerParams{}.min_correlation,
+                 TrackerParams{}.lost_after, detector_option_help().c_str());
 }
+
+}  // namespace
+
+int cmd_track(int argc, char** argv) {
+    auto names = tracker_option_names();
+    names.insert("csv");
+    Args args(argc, argv, names, {"no-filter", "quiet"});
+    if (args.help()) {
+        usage(stdout);
+        return 0;
+    }
+    if (args.positional().size() != 1 || !args.has("csv")) {
+        usage(stderr);
+        return 2;
+    }
+    const TrackerParams params = tracker_params_from(args);
+    auto source = io::FrameSource::open(args.positional()[0]);
+    const std::string out_path = args.str("csv");
+    std::ofstream out(out_path);
+    if (!out) throw std::runtime_error(out_path + ": cannot open for writing");
+    out << track_csv_header() << '\n';
+
+    Tracker tracker(params);
+    io::Progress progress("track", source->count(), !args.flag("quiet"));
+    cv::Mat frame;
+    double pts = 0;
+    long n = 0;
+    long states[3] = {0, 0, 0};
+    double seconds = 0;
+    while (source->next(frame, pts)) {
+        const ImageView view = frame.depth() == CV_16U
+                                   ? ImageView(frame.ptr<std::uint16_t>(), frame.cols, frame.rows, frame.step)
+                                   : ImageView(frame.ptr<std::uint8_t>(), frame.cols, frame.rows, frame.step);
+        const auto t0 = std::chrono::steady_clock::now();
+        const FrameResult& r = tracker.process(view);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        write_track_rows(out, r, pts);
+        if (r.markers.empty()) ++states[static_cast<int>(TrackState::Lost)];
+        else ++states[static_cast<int>(r.markers.front().state)];
+        progress.update(++n);
+    }
+    progress.finish();
+    out.flush();
+    if (!out) throw std::runtime_error(out_path + ": write failed");
+    std::fprintf(stderr, "whycomb track: %ld frames (%s): detected %ld, tracked %ld, lost %ld; %.2f ms per frame\n", n,
+                 to_string(params.method), states[0], states[1], states[2], n ? 1000.0 * seconds / n : 0.0);
+    return 0;
+}
+
+}  // namespace whycomb::cli

@@ -40,4 +40,27 @@ DetectorParams detector_params_from(const Args& a) {
     return p;
 }
 
+std::set<std::string> tracker_option_names() {
+    auto names = detector_option_names();
+    for (const char* n : {"method", "target-id", "markers", "search-window", "min-correlation", "lost-after"})
+        names.insert(n);
+    return names;
+}
+
+TrackerParams tracker_params_from(const Args& args) {
+    TrackerParams p;
+    p.detector = detector_params_from(args);
+    if (args.has("method") && !parse_method(args.str("method"), p.method))
+        throw std::invalid_argument("option --method: expected whycode, convolution or whycomb, got '" +
+                                    args.str("method") + "'");
+    p.target_id = static_cast<int>(args.integer("target-id", p.target_id));
+    p.max_markers = static_cast<int>(args.integer("markers", p.max_markers));
+    p.search_window = args.num("search-window", p.search_window);
+    p.min_correlation = args.num("min-correlation", p.min_correlation);
+    p.lost_after = static_cast<int>(args.integer("lost-after", p.lost_after));
+    const std::string err = validate(p);
+    if (!err.empty()) throw std::invalid_argument(err);
+    return p;
+}
+
 }  // namespace whycomb::cli

@@ -16,3 +16,11 @@ std::string detector_option_help();
 DetectorParams detector_params_from(const Args& args);
 
 }  // namespace whycomb::cli
+
+#include "whycomb/tracker.h"
+
+namespace whycomb::cli {
+// Tracker options (detector options included) shared by track and eval.
+std::set<std::string> tracker_option_names();
+TrackerParams tracker_params_from(const Args& args);
+}  // namespace whycomb::cli

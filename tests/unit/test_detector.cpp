@@ -1,31 +1,283 @@
+// The detector against rendered markers with exact ground truth (issue: tracking library core).
+#include "render_helpers.h"
+
 #include "whycomb/circle_detector.h"
-#include "whycomb/marker_renderer.h"
-#include "whycomb/necklace.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numeric>
 #include <random>
 
 using namespace whycomb;
+using whycomb::test::angle_error;
+using whycomb::test::render_one;
 
-TEST(Detector, FindsARenderedMarker) {
-    Canvas c(200, 160, 128);
-    MarkerPose pose;
-    pose.x = 97.3;
-    pose.y = 80.6;
-    pose.radius = 20;
-    pose.angle = 0.7;
-    MarkerLook look;
-    look.word = Necklace(2).word(1);
-    draw_marker(c, pose, look);
-    Image8 img = to_image8(c);
+namespace {
+
+double rms_centre_error(double diameter, int trials, std::mt19937& rng, int* found_out = nullptr) {
     CircleDetector det;
-    auto d = det.detect(img.view());
+    double se = 0;
+    int found = 0;
+    for (int t = 0; t < trials; ++t) {
+        const auto s = render_one(rng, diameter);
+        const auto d = det.detect(s.image.view());
+        if (d.size() != 1) continue;
+        ++found;
+        se += std::pow(d[0].x - s.pose.x, 2) + std::pow(d[0].y - s.pose.y, 2);
+    }
+    if (found_out) *found_out = found;
+    return found ? std::sqrt(se / found) : 1e9;
+}
+
+}  // namespace
+
+TEST(Detector, CentreErrorIsUnderATenthOfAPixelForNoiseFreeMarkersOf20pxAndMore) {
+    std::mt19937 rng(11);
+    for (double diameter : {20.0, 24.0, 30.0, 45.0, 70.0, 120.0}) {
+        int found = 0;
+        const double rms = rms_centre_error(diameter, 20, rng, &found);
+        EXPECT_EQ(found, 20) << diameter << " px";
+        EXPECT_LT(rms, 0.1) << diameter << " px";
+    }
+}
+
+TEST(Detector, CentreErrorIsUnderThreeTenthsOfAPixelAt12To14px) {
+    std::mt19937 rng(12);
+    for (double diameter : {12.0, 13.0, 14.0}) {
+        int found = 0;
+        const double rms = rms_centre_error(diameter, 40, rng, &found);
+        EXPECT_EQ(found, 40) << diameter << " px";
+        EXPECT_LT(rms, 0.3) << diameter << " px";
+    }
+}
+
+TEST(Detector, FindsFrontalMarkersFrom12To400pxDiameter) {
+    std::mt19937 rng(13);
+    CircleDetector det;
+    for (double diameter : {12.0, 16.0, 25.0, 50.0, 100.0, 200.0, 400.0}) {
+        for (int t = 0; t < 3; ++t) {
+            const auto s = render_one(rng, diameter, 2, 1, 0, 0.6, 2, diameter > 150 ? 2 : 4);
+            const auto d = det.detect(s.image.view());
+            ASSERT_EQ(d.size(), 1u) << diameter << " px";
+            EXPECT_NEAR(d[0].radius(), diameter / 2, 0.05 * diameter / 2 + 0.5) << diameter << " px";
+            EXPECT_LT(std::hypot(d[0].x - s.pose.x, d[0].y - s.pose.y), 0.2) << diameter << " px";
+            EXPECT_EQ(d[0].id, 1);
+        }
+    }
+}
+
+TEST(Detector, FindsMarkersTiltedUpTo60Degrees) {
+    std::mt19937 rng(14);
+    CircleDetector det;
+    for (double diameter : {20.0, 40.0, 120.0})
+        for (double tilt_deg : {0.0, 20.0, 40.0, 50.0, 60.0}) {
+            const auto s = render_one(rng, diameter, 2, 1, tilt_deg * M_PI / 180, 0.5, 2);
+            const auto d = det.detect(s.image.view());
+            ASSERT_EQ(d.size(), 1u) << diameter << " px, tilt " << tilt_deg;
+            // A tilted disc keeps its major axis and shrinks its minor one by cos(tilt).
+            EXPECT_NEAR(d[0].outer.a, diameter / 2, 0.06 * diameter / 2 + 0.3);
+            EXPECT_NEAR(d[0].outer.b, diameter / 2 * std::cos(tilt_deg * M_PI / 180), 0.06 * diameter / 2 + 0.3);
+            EXPECT_LT(std::hypot(d[0].x - s.pose.x, d[0].y - s.pose.y), 0.25);
+            EXPECT_EQ(d[0].id, 1);
+        }
+}
+
+TEST(Detector, AngleFollowsTheMarkersRotation) {
+    std::mt19937 rng(15);
+    CircleDetector det;
+    for (int t = 0; t < 36; ++t) {
+        const auto s = render_one(rng, 40);
+        const auto d = det.detect(s.image.view());
+        ASSERT_EQ(d.size(), 1u);
+        EXPECT_LT(angle_error(d[0].angle, s.pose.angle), 0.05) << "true " << s.pose.angle;
+    }
+}
+
+TEST(Detector, DecodesEveryIdOf2To8BitsAtEvery5Degrees) {
+    std::mt19937 rng(16);
+    for (int bits = 2; bits <= 8; ++bits) {
+        DetectorParams p;
+        p.bits = bits;
+        CircleDetector det(p);
+        const int count = Necklace(bits).count();
+        const double diameter = 28 + 9 * bits;  // 8-bit half-cells need ~5 px of arc
+        int wrong = 0, angle_off = 0;
+        for (int id = 1; id <= count; ++id)
+            for (int deg = 0; deg < 360; deg += 5) {
+                Canvas c(static_cast<int>(diameter * 1.5) + 10, static_cast<int>(diameter * 1.5) + 10, 128);
+                MarkerPose pose;
+                pose.x = c.width / 2.0 + 0.3;
+                pose.y = c.height / 2.0 - 0.2;
+                pose.radius = diameter / 2;
+                pose.angle = deg * M_PI / 180;
+                MarkerLook look;
+                look.bits = bits;
+                look.word = Necklace(bits).word(id);
+                draw_marker(c, pose, look, 3);
+                const Image8 img = to_image8(c);
+                const auto d = det.detect(img.view());
+                if (d.size() != 1 || d[0].id != id) {
+                    ++wrong;
+                    continue;
+                }
+                if (angle_error(d[0].angle, pose.angle) > 0.05) ++angle_off;
+            }
+        EXPECT_EQ(wrong, 0) << bits << " bits";
+        EXPECT_EQ(angle_off, 0) << bits << " bits";
+    }
+}
+
+TEST(Detector, FindsNothingInNoise) {
+    std::mt19937 rng(17);
+    CircleDetector det;
+    for (int t = 0; t < 10; ++t) {
+        Canvas c(320, 240, 128);
+        add_noise(c, 20 + 10 * t, rng);
+        if (t % 2) gaussian_blur(c, 1.0 + 0.3 * t);  // blobs of many sizes
+        const Image8 img = to_image8(c);
+        EXPECT_TRUE(det.detect(img.view()).empty()) << "noise image " << t;
+    }
+}
+
+TEST(Detector, DegenerateImagesGiveNoDetectionAndNoCrash) {
+    CircleDetector det;
+    EXPECT_TRUE(det.detect(ImageView{}).empty());
+    const std::uint8_t one = 0;
+    EXPECT_TRUE(det.detect(ImageView(&one, 1, 1, 1)).empty());
+    std::vector<std::uint8_t> black(64 * 48, 0), white(64 * 48, 255);
+    EXPECT_TRUE(det.detect(ImageView(black.data(), 64, 48, 64)).empty());
+    EXPECT_TRUE(det.detect(ImageView(white.data(), 64, 48, 64)).empty());
+    std::vector<std::uint8_t> tiny(3 * 2, 0);
+    EXPECT_TRUE(det.detect(ImageView(tiny.data(), 3, 2, 3)).empty());
+    // A hint outside the image is ignored.
+    EXPECT_TRUE(det.detect(ImageView(black.data(), 64, 48, 64), {SearchHint{-5, 1e9, 10, 128}}).empty());
+}
+
+TEST(Detector, ReadsOddStridesAnd16BitPixelsInPlace) {
+    std::mt19937 rng(18);
+    const auto s = render_one(rng, 30);
+    const int w = s.image.width, h = s.image.height;
+    // 8-bit with a padded, odd stride.
+    const int stride = w + 13;
+    std::vector<std::uint8_t> padded(static_cast<std::size_t>(stride) * h, 7);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) padded[static_cast<std::size_t>(y) * stride + x] = s.image.at(x, y);
+    CircleDetector det;
+    auto d8 = det.detect(ImageView(padded.data(), w, h, stride));
+    ASSERT_EQ(d8.size(), 1u);
+    // 16-bit, scaled to the full range, with its own padding.
+    const int stride16 = (w + 3) * 2;
+    std::vector<std::uint16_t> wide(static_cast<std::size_t>(w + 3) * h, 0);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) wide[static_cast<std::size_t>(y) * (w + 3) + x] = static_cast<std::uint16_t>(s.image.at(x, y) * 257);
+    auto d16 = det.detect(ImageView(wide.data(), w, h, stride16));
+    ASSERT_EQ(d16.size(), 1u);
+    EXPECT_NEAR(d16[0].x, d8[0].x, 0.02);
+    EXPECT_NEAR(d16[0].y, d8[0].y, 0.02);
+    EXPECT_EQ(d16[0].id, d8[0].id);
+    EXPECT_NEAR(d8[0].x, s.pose.x, 0.1);
+}
+
+TEST(Detector, FindsSeveralMarkersWithoutWritingTheImage) {
+    const int bits = 4;
+    Canvas c(400, 300, 140);
+    const double xs[] = {60, 200, 330, 120, 280};
+    const double ys[] = {60, 80, 70, 220, 230};
+    for (int k = 0; k < 5; ++k) {
+        MarkerPose pose;
+        pose.x = xs[k];
+        pose.y = ys[k];
+        pose.radius = 24;
+        pose.angle = 0.4 * k;
+        MarkerLook look;
+        look.bits = bits;
+        look.word = Necklace(bits).word(1 + k % 3);
+        draw_marker(c, pose, look, 3);
+    }
+    const Image8 img = to_image8(c);
+    const Image8 before = img;
+    DetectorParams p;
+    p.bits = bits;
+    p.max_markers = 10;
+    CircleDetector det(p);
+    const auto d = det.detect(img.view());
+    ASSERT_EQ(d.size(), 5u);
+    EXPECT_EQ(img.pixels, before.pixels) << "the detector must not write into the caller's image";
+    for (int k = 0; k < 5; ++k) {
+        bool matched = false;
+        for (const auto& m : d)
+            if (std::hypot(m.x - xs[k], m.y - ys[k]) < 0.2) matched = m.id == 1 + k % 3;
+        EXPECT_TRUE(matched) << "marker " << k;
+    }
+}
+
+TEST(Detector, TrackingSearchTouchesOnlyTheMarkersNeighbourhood) {
+    // The same marker in a 640x480 and a 4000x3000 frame: the search from its last position
+    // must touch a number of pixels proportional to the marker's area, not to the frame.
+    auto touched = [](int w, int h) {
+        std::vector<std::uint8_t> pixels(static_cast<std::size_t>(w) * h);
+        Canvas c(w, h, 150);
+        MarkerPose pose;
+        pose.x = w * 0.61 + 0.3;
+        pose.y = h * 0.42 - 0.2;
+        pose.radius = 11;
+        MarkerLook look;
+        draw_marker(c, pose, look, 3);
+        const Image8 img = to_image8(c);
+        CircleDetector det;
+        const auto first = det.detect(img.view());
+        EXPECT_EQ(first.size(), 1u);
+        const std::int64_t full = det.stats().pixels_classified;
+        EXPECT_GE(full, static_cast<std::int64_t>(w) * h / 4) << "a full-frame search reads the frame";
+        // The marker moved by 2 px since the last frame.
+        SearchHint hint{pose.x - 2, pose.y + 1, first[0].radius(), first[0].threshold};
+        const auto again = det.detect(img.view(), {hint});
+        EXPECT_EQ(again.size(), 1u);
+        EXPECT_EQ(det.stats().full_frame_passes, 0);
+        return det.stats().pixels_classified;
+    };
+    const std::int64_t small = touched(640, 480);
+    const std::int64_t large = touched(4000, 3000);
+    const double marker_box = 22.0 * 22.0;
+    EXPECT_LT(small, 12 * marker_box);
+    EXPECT_LT(large, 12 * marker_box);
+    EXPECT_LT(std::abs(large - small), 0.2 * small) << "cost must not grow with the frame";
+}
+
+TEST(Detector, RefusesInvalidParameters) {
+    DetectorParams p;
+    p.bits = 9;
+    EXPECT_THROW(CircleDetector{p}, std::invalid_argument);
+    p = DetectorParams{};
+    p.inner_d_min = 0.6;
+    p.inner_d_max = 0.4;
+    EXPECT_THROW(CircleDetector{p}, std::invalid_argument);
+    p = DetectorParams{};
+    p.max_markers = 0;
+    CircleDetector det;
+    EXPECT_THROW(det.set_params(p), std::invalid_argument);
+}
+
+TEST(Detector, FindsLegacyWhyConMarkers) {
+    DetectorParams p;
+    p.family = MarkerFamily::WhyCon;
+    CircleDetector det(p);
+    Canvas c(120, 120, 130);
+    MarkerPose pose;
+    pose.x = 60.4;
+    pose.y = 58.7;
+    pose.radius = 18;
+    MarkerLook look;
+    look.family = MarkerFamily::WhyCon;
+    draw_marker(c, pose, look);
+    const Image8 img = to_image8(c);
+    const auto d = det.detect(img.view());
     ASSERT_EQ(d.size(), 1u);
     EXPECT_NEAR(d[0].x, pose.x, 0.1);
     EXPECT_NEAR(d[0].y, pose.y, 0.1);
-    EXPECT_NEAR(d[0].radius(), 20, 0.5);
-    EXPECT_EQ(d[0].id, 1);
-    EXPECT_NEAR(std::remainder(d[0].angle - pose.angle, 2 * M_PI), 0, 0.05);
+    EXPECT_EQ(d[0].id, 0);
+    // And a WhyCode detector does not take it for a WhyCode marker.
+    CircleDetector whycode;
+    EXPECT_TRUE(whycode.detect(img.view()).empty());
 }

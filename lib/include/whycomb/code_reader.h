@@ -24,8 +24,11 @@ class CodeReader {
 public:
     explicit CodeReader(int bits, int min_hamming = 1);
     const Necklace& necklace() const { return necklace_; }
-    // Samples outside the image are skipped; too few samples give id 0.
-    CodeReading read(const ImageView& image, const Ellipse& outer) const;
+    // `contrast` is the marker's black-to-white difference in grey levels (from the
+    // segmentation); the bits are judged against it, so an annulus without teeth reads as no
+    // code. 0 judges them against the annulus' own range. A code annulus that leaves the image
+    // gives id 0.
+    CodeReading read(const ImageView& image, const Ellipse& outer, double contrast = 0) const;
 
 private:
     Necklace necklace_;

@@ -23,6 +23,9 @@ struct Detection {
     // Diagnostics of the segmentation, useful for tuning and for the sidecar outputs.
     int threshold = 0;             // the segmentation threshold that found it (image units)
     double inner_d = 0;            // Eq. 2 of the paper in our normalisation (see inner_filter.h)
+    double area_ratio = 0;         // ring/centre pixel ratio over the family's ideal (1 = ideal)
+    double circularity = 0;        // pi*a*b over the disc's pixel count (1 = ideal ellipse)
+    double centre_offset = 0;      // centre segment's centroid offset from the disc's, in radii
     double contrast = 0;           // (mean white - mean black) / full scale
     std::int64_t outer_pixels = 0; // pixels of the dark ring segment (with the code teeth)
     std::int64_t inner_pixels = 0; // pixels of the bright centre segment

@@ -1,0 +1,46 @@
+// Rendering helpers shared by the unit tests: one marker on a plain background, with its truth.
+#pragma once
+
+#include "whycomb/marker_renderer.h"
+#include "whycomb/necklace.h"
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace whycomb::test {
+
+struct Scene {
+    Image8 image;
+    MarkerPose pose;
+    int id = 1;
+};
+
+// A marker of `diameter` px at a random sub-pixel position and rotation near the centre of a
+// plain grey image big enough for it.
+inline Scene render_one(std::mt19937& rng, double diameter, int bits = 2, int id = 1, double tilt = 0,
+                        double blur = 0, double noise = 0, int supersample = 5) {
+    std::uniform_real_distribution<double> u(0, 1);
+    const int size = static_cast<int>(diameter * 1.5) + 24;
+    Canvas c(size, size, 128);
+    Scene s;
+    s.pose.x = size / 2.0 + u(rng) - 0.5;
+    s.pose.y = size / 2.0 + u(rng) - 0.5;
+    s.pose.radius = diameter / 2;
+    s.pose.angle = u(rng) * 2 * M_PI - M_PI;
+    s.pose.tilt = tilt;
+    s.pose.tilt_axis = u(rng) * M_PI;
+    s.id = id;
+    MarkerLook look;
+    look.bits = bits;
+    look.word = Necklace(bits).word(id);
+    draw_marker(c, s.pose, look, supersample);
+    gaussian_blur(c, blur);
+    add_noise(c, noise, rng);
+    s.image = to_image8(c);
+    return s;
+}
+
+inline double angle_error(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
+
+}  // namespace whycomb::test
