@@ -16,6 +16,10 @@ double profile(MarkerFamily family, double r) {
     return 1.0;
 }
 
+// The code annulus is left out of the support with a margin: a symmetric kernel over the
+// asymmetric teeth would pull the peak towards the black half-cells by up to half a pixel.
+constexpr double kTeethGapInner = 0.28, kTeethGapOuter = 0.68;
+
 }  // namespace
 
 void ConvTracker::init(const Ellipse& marker, MarkerFamily family) {
@@ -41,11 +45,12 @@ void ConvTracker::init(const Ellipse& marker, MarkerFamily family) {
                     const double px = x - 0.5 + (i + 0.5) / S, py = y - 0.5 + (j + 0.5) / S;
                     const double u = (c * px + s * py) / a, v = (-s * px + c * py) / b;
                     const double r = std::sqrt(u * u + v * v);
-                    if (r > support) continue;
+                    if (r > support || (family == MarkerFamily::WhyCode && r > kTeethGapInner && r < kTeethGapOuter))
+                        continue;
                     ++inside;
                     acc += profile(family, r);
                 }
-            if (inside < S * S) continue;  // whole pixels only
+            if (inside < S * S) continue;  // whole pixels only, away from the code annulus
             dx_.push_back(x);
             dy_.push_back(y);
             w.push_back(acc / (S * S));

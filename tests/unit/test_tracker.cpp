@@ -1,0 +1,220 @@
+// The convolution tracker and the fusion's states on rendered sequences.
+#include "render_helpers.h"
+
+#include "whycomb/conv_tracker.h"
+#include "whycomb/tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace whycomb;
+
+namespace {
+
+// A textured grey background (blurred noise), like an out-of-focus comb.
+Canvas textured(int w, int h, std::mt19937& rng) {
+    Canvas c(w, h, 120);
+    add_noise(c, 60, rng);
+    gaussian_blur(c, 3.0);
+    return c;
+}
+
+// A dark worker bee as an ellipse of `length` px along `heading`, drawn over the canvas.
+void draw_bee(Canvas& c, double x, double y, double length, double width, double heading) {
+    const double ch = std::cos(heading), sh = std::sin(heading);
+    for (int py = 0; py < c.height; ++py)
+        for (int px = 0; px < c.width; ++px) {
+            const double dx = px - x, dy = py - y;
+            const double u = (ch * dx + sh * dy) / (length / 2), v = (-sh * dx + ch * dy) / (width / 2);
+            if (u * u + v * v <= 1) c.at(px, py) = 18;  // darker than the print: no threshold separates them
+        }
+}
+
+struct Frame {
+    Image8 image;
+    double x, y;
+};
+
+Frame render(std::mt19937& rng, const Canvas& bg, double x, double y, double occluder_offset, double bee_length) {
+    Canvas c = bg;
+    MarkerPose pose;
+    pose.x = x;
+    pose.y = y;
+    pose.radius = 11;
+    pose.angle = 0.3;
+    MarkerLook look;
+    draw_marker(c, pose, look, 3);
+    if (bee_length > 0) draw_bee(c, x + occluder_offset, y, bee_length, 0.45 * bee_length, 0.2);
+    gaussian_blur(c, 0.7);
+    add_noise(c, 3, rng);
+    return {to_image8(c), x, y};
+}
+
+}  // namespace
+
+TEST(ConvTracker, RecoversThePositionUnderHalfOcclusion) {
+    std::mt19937 rng(21);
+    const Canvas bg = textured(160, 120, rng);
+    const Frame clean = render(rng, bg, 80.3, 60.6, 0, 0);
+    CircleDetector det;
+    const auto d = det.detect(clean.image.view());
+    ASSERT_EQ(d.size(), 1u);
+    ConvTracker conv;
+    conv.init(d[0].outer, MarkerFamily::WhyCode);
+    // A bee covers half of the marker (its edge runs through the centre).
+    const Frame hidden = render(rng, bg, 81.7, 59.2, 20, 40);  // the bee's tail edge at the centre
+    EXPECT_TRUE(det.detect(hidden.image.view()).empty()) << "the occluded marker should defeat the detector";
+    const ConvMatch m = conv.match(hidden.image.view(), 80.3, 60.6, 2 * 11);
+    ASSERT_TRUE(m.valid);
+    EXPECT_LT(std::hypot(m.x - hidden.x, m.y - hidden.y), 1.0);
+    EXPECT_GT(m.score, 0.4);
+}
+
+TEST(ConvTracker, PeakIsSubPixel) {
+    std::mt19937 rng(22);
+    const Canvas bg = textured(120, 120, rng);
+    const Frame clean = render(rng, bg, 60.0, 60.0, 0, 0);
+    CircleDetector det;
+    const auto d = det.detect(clean.image.view());
+    ASSERT_EQ(d.size(), 1u);
+    ConvTracker conv;
+    conv.init(d[0].outer, MarkerFamily::WhyCode);
+    double worst = 0;
+    for (double shift : {0.0, 0.25, 0.5, 0.75}) {
+        const Frame f = render(rng, bg, 60.0 + shift, 60.0 - shift, 0, 0);
+        const ConvMatch m = conv.match(f.image.view(), 58, 62, 8);
+        ASSERT_TRUE(m.valid);
+        EXPECT_GT(m.score, 0.8);
+        worst = std::max(worst, std::hypot(m.x - f.x, m.y - f.y));
+    }
+    EXPECT_LT(worst, 0.35) << "a whole-pixel peak would be off by up to 0.7 px";
+}
+
+TEST(Tracker, StatesGoDetectedTrackedLostAndDetectedAgain) {
+    std::mt19937 rng(23);
+    const Canvas bg = textured(200, 160, rng);
+    TrackerParams p;
+    p.lost_after = 8;
+    Tracker tracker(p);
+    std::vector<TrackState> states;
+    std::vector<double> errors;
+    auto step = [&](double x, double y, double offset, double bee) {
+        const Frame f = render(rng, bg, x, y, offset, bee);
+        const FrameResult& r = tracker.process(f.image.view());
+        ASSERT_EQ(r.markers.size(), 1u);
+        states.push_back(r.markers[0].state);
+        errors.push_back(std::hypot(r.markers[0].x - x, r.markers[0].y - y));
+    };
+    double x = 70, y = 80;
+    for (int i = 0; i < 4; ++i) step(x += 1.0, y, 0, 0);            // visible
+    for (int i = 0; i < 4; ++i) step(x += 1.0, y, 20, 40);          // half hidden by a bee
+    for (int i = 0; i < 14; ++i) step(x, y, 0, 60);                 // fully hidden
+    for (int i = 0; i < 3; ++i) step(x += 1.0, y, 0, 0);            // visible again
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(states[i], TrackState::Detected) << i;
+        EXPECT_LT(errors[i], 0.2);
+    }
+    for (int i = 4; i < 8; ++i) {
+        EXPECT_EQ(states[i], TrackState::Tracked) << i;
+        EXPECT_LT(errors[i], 1.5) << i;
+    }
+    int lost = 0;
+    for (int i = 8; i < 22; ++i) lost += states[i] == TrackState::Lost;
+    EXPECT_GE(lost, 6) << "a fully hidden marker must end up lost, not drift";
+    EXPECT_EQ(states[21], TrackState::Lost);
+    for (int i = 22; i < 25; ++i) EXPECT_EQ(states[i], TrackState::Detected) << i;
+}
+
+TEST(Tracker, TargetIdFollowsTheQueenAmongOtherMarkers) {
+    const int bits = 4;
+    TrackerParams p;
+    p.detector.bits = bits;
+    p.target_id = 2;
+    Tracker tracker(p);
+    for (int f = 0; f < 5; ++f) {
+        Canvas c(240, 160, 140);
+        for (int id = 1; id <= 3; ++id) {
+            MarkerPose pose;
+            pose.x = 50.0 + 70 * (id - 1) + f;
+            pose.y = 80.0;
+            pose.radius = 18;
+            MarkerLook look;
+            look.bits = bits;
+            look.word = Necklace(bits).word(id);
+            draw_marker(c, pose, look, 3);
+        }
+        const Image8 img = to_image8(c);
+        const FrameResult& r = tracker.process(img.view());
+        ASSERT_EQ(r.markers.size(), 1u);
+        EXPECT_EQ(r.markers[0].id, 2);
+        EXPECT_EQ(r.markers[0].state, TrackState::Detected);
+        EXPECT_NEAR(r.markers[0].x, 120.0 + f, 0.1);
+    }
+}
+
+TEST(Tracker, ConvolutionBaselineKeepsReportingWithoutReinitialising) {
+    std::mt19937 rng(24);
+    const Canvas bg = textured(200, 160, rng);
+    TrackerParams p;
+    p.method = Method::Convolution;
+    Tracker tracker(p);
+    double x = 80, y = 70;
+    for (int i = 0; i < 6; ++i) {
+        const Frame f = render(rng, bg, x += 1.5, y, 0, i >= 3 ? 60 : 0);
+        const FrameResult& r = tracker.process(f.image.view());
+        ASSERT_EQ(r.markers.size(), 1u);
+        // The first frame initialises it from a detection; afterwards only the kernel reports.
+        EXPECT_EQ(r.markers[0].state, i == 0 ? TrackState::Detected : TrackState::Tracked) << i;
+    }
+}
+
+TEST(Tracker, FollowsSeveralMarkersInStableSlots) {
+    TrackerParams p;
+    p.max_markers = 3;
+    Tracker tracker(p);
+    for (int f = 0; f < 4; ++f) {
+        Canvas c(300, 120, 140);
+        for (int k = 0; k < 3; ++k) {
+            MarkerPose pose;
+            pose.x = 50.0 + 100 * k + 2 * f;
+            pose.y = 60.0 - f;
+            pose.radius = 14;
+            MarkerLook look;
+            draw_marker(c, pose, look, 3);
+        }
+        const Image8 img = to_image8(c);
+        const FrameResult& r = tracker.process(img.view());
+        ASSERT_EQ(r.markers.size(), 3u);
+        for (const auto& m : r.markers) {
+            EXPECT_EQ(m.state, TrackState::Detected);
+            // Slot k keeps the marker it started with.
+            if (f > 0) EXPECT_NEAR(m.x, tracker.last().markers[static_cast<std::size_t>(m.slot)].x, 1e-9);
+        }
+    }
+}
+
+TEST(Tracker, ResetForgetsTracksAndRestartsFrameNumbers) {
+    std::mt19937 rng(25);
+    Tracker tracker;
+    const auto s = test::render_one(rng, 30);
+    tracker.process(s.image.view());
+    tracker.process(s.image.view());
+    EXPECT_EQ(tracker.last().frame, 1u);
+    tracker.reset();
+    const FrameResult& r = tracker.process(s.image.view());
+    EXPECT_EQ(r.frame, 0u);
+    ASSERT_EQ(r.markers.size(), 1u);
+    EXPECT_EQ(r.markers[0].state, TrackState::Detected);
+}
+
+TEST(Tracker, RefusesInvalidParameters) {
+    TrackerParams p;
+    p.min_correlation = 1.5;
+    EXPECT_THROW(Tracker{p}, std::invalid_argument);
+    Tracker t;
+    p = TrackerParams{};
+    p.max_markers = 0;
+    EXPECT_THROW(t.set_params(p), std::invalid_argument);
+}
