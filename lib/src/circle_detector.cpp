@@ -2,6 +2,7 @@
 
 #include "whycomb/inner_filter.h"
 #include "whycomb/marker_geometry.h"
+#include "whycomb/marker_profile.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -53,10 +54,8 @@ struct CircleDetector::Impl {
     void configure(const DetectorParams& params) {
         const std::string err = validate(params);
         if (!err.empty()) throw std::invalid_argument(err);
-        const bool rebuild = params.bits != p.bits || params.min_hamming != p.min_hamming ||
-                             reader.necklace().bits() != params.bits;
         p = params;
-        if (rebuild) reader = CodeReader(p.bits, p.min_hamming);
+        reader = CodeReader(p.bits, p.min_hamming, p.min_code_confidence);
     }
 
     void prepare(int w, int h) {
@@ -281,7 +280,18 @@ struct CircleDetector::Impl {
         }
         runs.resize(runs_mark);
 
+        const double mean_dark = ring.value_sum / o.m.n;
+        const double mean_bright = centre.value_sum / in.m.n;
+        const MarkerProfile profile = measure_profile(any, e, p.family, thr);
+        stats.pixels_classified += 65;
+        if (profile.core_bright < p.min_profile || profile.ring_dark < p.min_profile) {
+            ++stats.rejected_profile;
+            return false;
+        }
+
         out = Detection{};
+        out.core_bright = profile.core_bright;
+        out.ring_dark = profile.ring_dark;
         out.outer = e;
         out.x = e.x;
         out.y = e.y;
@@ -291,17 +301,31 @@ struct CircleDetector::Impl {
         out.centre_offset = std::hypot(in.m.cx() - e.x, in.m.cy() - e.y) / e.a;
         out.outer_pixels = static_cast<std::int64_t>(o.m.n);
         out.inner_pixels = static_cast<std::int64_t>(in.m.n);
-        const double mean_dark = ring.value_sum / o.m.n;
-        const double mean_bright = centre.value_sum / in.m.n;
         out.contrast = (mean_bright - mean_dark) / any.max_value();
         out.threshold = static_cast<int>(std::lround(0.5 * (mean_dark + mean_bright)));
         if (p.subpixel_refine) refine_centre(img, mean_dark, mean_bright, out);
-        if (p.family == MarkerFamily::WhyCode && p.decode_id) {
+        if (p.family == MarkerFamily::WhyCode && (p.decode_id || p.require_code)) {
             Ellipse centred = e;
             centred.x = out.x;
             centred.y = out.y;
-            const CodeReading cr = reader.read(any, centred, mean_bright - mean_dark);
-            out.id = cr.id;
+            const CodeReading cr = reader.read(any, centred, mean_dark, mean_bright);
+            if (p.require_code && cr.id == 0) {
+                ++stats.rejected_code;
+                return false;
+            }
+            out.code_residual =
+                std::hypot(in.m.cx() - e.x - cr.centre_dx, in.m.cy() - e.y - cr.centre_dy) / e.a;
+            if (p.require_code &&
+                out.code_residual * e.a > p.code_residual_abs_px + p.code_residual_ratio * e.a) {
+                ++stats.rejected_code;
+                return false;
+            }
+            out.code_purity = cr.purity;
+            if (p.require_code && cr.purity < required_purity(p, e.b)) {
+                ++stats.rejected_code;
+                return false;
+            }
+            out.id = p.decode_id ? cr.id : 0;
             out.angle = cr.angle;
             out.id_confidence = cr.confidence;
         } else {
@@ -480,6 +504,11 @@ struct CircleDetector::Impl {
     }
 };
 
+double required_purity(const DetectorParams& p, double semi_minor) {
+    const double cap = 0.7;  // what the smallest markers of the sweep still reach (docs/method.md)
+    return std::min(cap, std::max(p.min_code_purity, 1.0 - p.code_purity_px / std::max(semi_minor, 1e-9)));
+}
+
 std::string validate(const DetectorParams& p) {
     if (p.bits < geometry::kMinBits || p.bits > geometry::kMaxBits)
         return "bits must be " + std::to_string(geometry::kMinBits) + ".." + std::to_string(geometry::kMaxBits) +
@@ -494,6 +523,11 @@ std::string validate(const DetectorParams& p) {
     if (p.inner_d_min < 0 || p.inner_d_max < 0 || (p.inner_d_max > 0 && p.inner_d_min > p.inner_d_max))
         return "inner range must satisfy 0 <= min <= max";
     if (p.min_radius < 0) return "min_radius must be >= 0";
+    if (!(p.min_profile >= 0 && p.min_profile <= 1)) return "min_profile must be 0..1";
+    if (p.code_residual_abs_px < 0 || p.code_residual_ratio < 0) return "code residual tolerances must be >= 0";
+    if (!(p.min_code_purity >= 0 && p.min_code_purity <= 1) || p.code_purity_px < 0)
+        return "code purity settings must be 0..1 and >= 0";
+    if (!(p.min_code_confidence >= 0 && p.min_code_confidence <= 1)) return "min_code_confidence must be 0..1";
     if (p.threshold_attempts < 1 || p.threshold_attempts > 32) return "threshold_attempts must be 1..32";
     if (!(p.local_window_radii >= 1.0)) return "local_window_radii must be >= 1";
     if (p.scan_step < 0) return "scan_step must be >= 0";

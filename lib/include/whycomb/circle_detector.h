@@ -41,7 +41,7 @@ struct DetectorStats {
     std::int64_t candidates = 0;         // dark segments examined as rings
     std::int64_t rejected_size = 0, rejected_no_centre = 0, rejected_area_ratio = 0,
                  rejected_concentricity = 0, rejected_circularity = 0, rejected_inner_filter = 0,
-                 rejected_radius = 0, rejected_duplicate = 0;
+                 rejected_radius = 0, rejected_profile = 0, rejected_code = 0, rejected_duplicate = 0;
     std::int64_t accepted = 0;
     void clear() { *this = DetectorStats{}; }
 };
@@ -79,5 +79,8 @@ private:
 
 // Checks the parameters; returns an empty string when valid, else what is wrong.
 std::string validate(const DetectorParams& params);
+
+// The code purity a candidate with this semi-minor axis (px) must reach (detector_params.h).
+double required_purity(const DetectorParams& params, double semi_minor);
 
 }  // namespace whycomb

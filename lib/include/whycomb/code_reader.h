@@ -12,26 +12,33 @@
 #include "whycomb/image_view.h"
 #include "whycomb/necklace.h"
 
+#include <cmath>
+
 namespace whycomb {
 
 struct CodeReading {
     int id = 0;             // 0 when the read was not confident
     double angle = 0;       // radians, image coordinates; direction of the marker's +x axis
     double confidence = 0;  // 0..1
+    // Offset of the bright centre segment's centroid from the marker centre that this code at
+    // this angle implies, px. Comparing it with the measured one checks the reading.
+    double centre_dx = 0, centre_dy = 0;
+    // 0..1: the worst half-cell's closeness to the printed level (needs the marker's levels).
+    double purity = 0;
 };
 
 class CodeReader {
 public:
-    explicit CodeReader(int bits, int min_hamming = 1);
+    explicit CodeReader(int bits, int min_hamming = 1, double min_confidence = 0.15);
     const Necklace& necklace() const { return necklace_; }
-    // `contrast` is the marker's black-to-white difference in grey levels (from the
-    // segmentation); the bits are judged against it, so an annulus without teeth reads as no
-    // code. 0 judges them against the annulus' own range. A code annulus that leaves the image
-    // gives id 0.
-    CodeReading read(const ImageView& image, const Ellipse& outer, double contrast = 0) const;
+    // `dark` and `bright` are the marker's ring and core grey levels (from the segmentation);
+    // the bits are judged against them, so an annulus without teeth reads as no code. Without
+    // them (NaN) the annulus' own range is used. A code annulus that leaves the image gives id 0.
+    CodeReading read(const ImageView& image, const Ellipse& outer, double dark = NAN, double bright = NAN) const;
 
 private:
     Necklace necklace_;
+    double min_confidence_;
 };
 
 }  // namespace whycomb

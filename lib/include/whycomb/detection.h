@@ -26,6 +26,11 @@ struct Detection {
     double area_ratio = 0;         // ring/centre pixel ratio over the family's ideal (1 = ideal)
     double circularity = 0;        // pi*a*b over the disc's pixel count (1 = ideal ellipse)
     double centre_offset = 0;      // centre segment's centroid offset from the disc's, in radii
+    double code_residual = 0;      // centre segment's centroid against the one the read code
+                                   // implies, in radii (code_reader.h)
+    double code_purity = 0;        // worst half-cell's closeness to printed black/white, 0..1
+    double core_bright = 0;        // radial structure check (marker_profile.h)
+    double ring_dark = 0;
     double contrast = 0;           // (mean white - mean black) / full scale
     std::int64_t outer_pixels = 0; // pixels of the dark ring segment (with the code teeth)
     std::int64_t inner_pixels = 0; // pixels of the bright centre segment

@@ -47,8 +47,31 @@ struct DetectorParams {
     // rejected, px (paper: 10). Lower keeps smaller markers; higher rejects more small debris.
     double min_radius = 5.0;
 
+    // Radial structure check (marker_profile.h): lowest fraction of core samples that must be
+    // bright and of ring samples that must be dark. 0 disables it. Higher rejects more comb
+    // cells with curled larvae; lower tolerates specks of dirt on the marker.
+    double min_profile = 0.75;
+
     // Read the ID and orientation from the code teeth (WhyCode only).
     bool decode_id = true;
+    // Lowest decision margin of the code reader (0..1, a fraction of the marker's contrast) for
+    // an ID to be reported; below it the ID is 0.
+    double min_code_confidence = 0.15;
+    // Reject WhyCode candidates whose code annulus shows no readable code. Comb cells with
+    // fully curled larvae and legacy WhyCon markers have the right rings but no teeth; costs
+    // recall only on markers too small or blurred to read.
+    bool require_code = true;
+    // Code consistency (with require_code): the centre segment's centroid must sit where the read
+    // code and angle put it, within abs + ratio * radius px. A misread texture puts it elsewhere.
+    double code_residual_abs_px = 0.7;
+    double code_residual_ratio = 0.02;
+    // Code purity (with require_code): on every sampling radius, the worst half-cell must come
+    // close to the printed black or white (0..1, against the ring and core levels). Required:
+    // 1 - code_purity_px / b, at least min_code_purity and at most 0.7 (b = semi-minor axis,
+    // px), since small or tilted markers blur their teeth. Bright blobs off the centre of a comb
+    // cell shade the annulus half and half but fail it on some radius.
+    double min_code_purity = 0.3;
+    double code_purity_px = 6.0;
     // Replace the binary centroid by an edge-weighted sub-pixel centre. Costs O(marker area).
     bool subpixel_refine = true;
 
