@@ -224,7 +224,7 @@ struct CircleDetector::Impl {
         if (!o.complete || o.m.n < min_px) { ++stats.rejected_size; return false; }
         const double diameter = std::max(o.width(), o.height());
         if (diameter > 2.0 * max_radius() + 2.0) { ++stats.rejected_size; return false; }
-        if (diameter < 1.6 * p.min_radius) { ++stats.rejected_radius; return false; }
+        if (diameter < 1.6 * p.min_radius) { ++stats.rejected_size; return false; }  // cheap pre-check
         if (o.width() < 3 || o.height() < 3) { ++stats.rejected_size; return false; }
 
         const double ocx = o.m.cx(), ocy = o.m.cy();
@@ -284,7 +284,8 @@ struct CircleDetector::Impl {
         const double mean_bright = centre.value_sum / in.m.n;
         const MarkerProfile profile = measure_profile(any, e, p.family, thr);
         stats.pixels_classified += 65;
-        if (profile.core_bright < p.min_profile || profile.ring_dark < p.min_profile) {
+        if (profile.core_bright < p.min_profile || profile.ring_dark < p.min_profile ||
+            !(profile.edge_rms <= p.edge_rms_abs + p.edge_rms_px / e.a)) {  // NaN: no paper around it
             ++stats.rejected_profile;
             return false;
         }
@@ -292,6 +293,7 @@ struct CircleDetector::Impl {
         out = Detection{};
         out.core_bright = profile.core_bright;
         out.ring_dark = profile.ring_dark;
+        out.edge_rms = profile.edge_rms;
         out.outer = e;
         out.x = e.x;
         out.y = e.y;
@@ -525,6 +527,7 @@ std::string validate(const DetectorParams& p) {
     if (p.min_radius < 0) return "min_radius must be >= 0";
     if (!(p.min_profile >= 0 && p.min_profile <= 1)) return "min_profile must be 0..1";
     if (p.code_residual_abs_px < 0 || p.code_residual_ratio < 0) return "code residual tolerances must be >= 0";
+    if (p.edge_rms_abs < 0 || p.edge_rms_px < 0) return "edge roundness tolerances must be >= 0";
     if (!(p.min_code_purity >= 0 && p.min_code_purity <= 1) || p.code_purity_px < 0)
         return "code purity settings must be 0..1 and >= 0";
     if (!(p.min_code_confidence >= 0 && p.min_code_confidence <= 1)) return "min_code_confidence must be 0..1";

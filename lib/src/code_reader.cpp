@@ -76,12 +76,13 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
     if (phase < 0) phase += kSamplesPerHalfCell;
 
     // Mean brightness of the middle half of each half-cell.
-    auto half_cells = [&](const std::vector<double>& sig, std::array<double, 2 * geometry::kMaxBits>& out_h) {
+    auto half_cells = [&](const std::vector<double>& sig, std::array<double, 2 * geometry::kMaxBits>& out_h,
+                          int margin) {
         for (int j = 0; j < halves; ++j) {
             const double start = phase + j * kSamplesPerHalfCell;
             double sum = 0;
             int cnt = 0;
-            for (int q = kSamplesPerHalfCell / 4; q < 3 * kSamplesPerHalfCell / 4; ++q) {
+            for (int q = margin; q < kSamplesPerHalfCell - margin; ++q) {
                 const int k = static_cast<int>(std::floor(start + q + 0.5)) % n;
                 sum += sig[static_cast<std::size_t>(k)];
                 ++cnt;
@@ -90,7 +91,7 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
         }
     };
     std::array<double, 2 * geometry::kMaxBits> h{};
-    half_cells(signal, h);
+    half_cells(signal, h, kSamplesPerHalfCell / 4);
     double lo = 1e300, hi = -1e300;
     for (int j = 0; j < halves; ++j) {
         lo = std::min(lo, h[static_cast<std::size_t>(j)]);
@@ -165,10 +166,11 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
     // the core). The code's edges are radial; a bright blob off the centre also shades the
     // annulus half and half, but its edge crosses each radius at other angles.
     if (reference > 0) {
+        const int purity_margin = kSamplesPerHalfCell / 4;
         double purity = 1.0;
         std::array<double, 2 * geometry::kMaxBits> hr{};
         for (const auto& ring : rings) {
-            half_cells(ring, hr);
+            half_cells(ring, hr, purity_margin);
             for (int m = 0; m < bits; ++m) {
                 const bool bit = (word >> (bits - 1 - (m + best_rot) % bits)) & 1u;
                 const double first = (hr[static_cast<std::size_t>((2 * m + best_p) % halves)] - dark) / reference;

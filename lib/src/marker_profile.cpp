@@ -1,5 +1,6 @@
 #include "whycomb/marker_profile.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -35,6 +36,43 @@ MarkerProfile measure(const ImageViewT<Pixel>& img, const Ellipse& e, MarkerFami
     MarkerProfile p;
     p.core_bright = core_n ? double(core_hit) / core_n : 0;
     p.ring_dark = ring_n ? double(ring_hit) / ring_n : 0;
+
+    // Outer edge: where each ray from 0.8 R to 1.25 R first rises through the threshold,
+    // interpolated between samples a quarter pixel apart.
+    constexpr int kRays = 24;
+    const double step = 0.25 / e.a;
+    double sum = 0, sum2 = 0;
+    int crossings = 0;
+    for (int k = 0; k < kRays; ++k) {
+        const double t = 2 * M_PI * k / kRays;
+        const double dx = e.a * std::cos(t) * ux - e.b * std::sin(t) * uy;
+        const double dy = e.a * std::cos(t) * uy + e.b * std::sin(t) * ux;
+        double prev = -1, prev_f = 0;
+        for (double f = 0.8; f <= 1.25; f += step) {
+            const double x = e.x + f * dx, y = e.y + f * dy;
+            if (x < 0 || y < 0 || x > img.width - 1 || y > img.height - 1) break;
+            const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+            const int x1 = std::min(x0 + 1, img.width - 1), y1 = std::min(y0 + 1, img.height - 1);
+            const double fx = x - x0, fy = y - y0;
+            const double v = (img.at(x0, y0) * (1 - fx) + img.at(x1, y0) * fx) * (1 - fy) +
+                             (img.at(x0, y1) * (1 - fx) + img.at(x1, y1) * fx) * fy;
+            if (prev >= 0 && prev < thr && v >= thr) {
+                const double r = prev_f + (f - prev_f) * (thr - prev) / (v - prev);
+                sum += r;
+                sum2 += r * r;
+                ++crossings;
+                break;
+            }
+            prev = v;
+            prev_f = f;
+        }
+    }
+    if (crossings >= kRays / 2) {
+        const double mean = sum / crossings;
+        p.edge_rms = std::sqrt(std::max(0.0, sum2 / crossings - mean * mean)) / mean;
+    } else {
+        p.edge_rms = NAN;
+    }
     return p;
 }
 

@@ -30,6 +30,7 @@ struct Sample {
     double spread = 0;    // code_residual, in radii
     double purity = 0;
     double b = 0;         // semi-minor axis, px
+    double edge = 0;      // edge_rms
     std::string group;    // size bucket or distractor kind
 };
 
@@ -58,6 +59,7 @@ DetectorParams unfiltered(int bits) {
     p.require_code = false;
     p.min_radius = 0;
     p.min_profile = 0;
+    p.edge_rms_abs = 1e9;
     return p;
 }
 
@@ -71,7 +73,7 @@ Verdicts judge(const DetectorParams& defaults, const Sample& s) {
     Verdicts v;
     v.inner = s.d < r.min || s.d > r.max;
     v.radius = s.a < defaults.min_radius;
-    v.profile = s.profile < defaults.min_profile;
+    v.profile = s.profile < defaults.min_profile || !(s.edge <= defaults.edge_rms_abs + defaults.edge_rms_px / s.a);
     v.code = defaults.require_code &&
              (s.code_confidence < defaults.min_code_confidence ||
               s.spread * s.a > defaults.code_residual_abs_px + defaults.code_residual_ratio * s.a ||
@@ -170,7 +172,7 @@ int cmd_filter_study(int argc, char** argv) {
             } else {
                 markers.push_back({diameter, hit->inner_d, hit->outer.a, hit->id_confidence,
                                    std::min(hit->core_bright, hit->ring_dark), hit->code_residual,
-                                   hit->code_purity, hit->outer.b, size_bucket(diameter)});
+                                   hit->code_purity, hit->outer.b, hit->edge_rms, size_bucket(diameter)});
             }
             progress.update(t + 1);
         }
@@ -200,7 +202,7 @@ int cmd_filter_study(int argc, char** argv) {
                 const std::string kind = near && best < near->radius + 3 ? synth::to_string(near->kind) : "other";
                 distractors.push_back({2 * d.outer.a, d.inner_d, d.outer.a, d.id_confidence,
                                        std::min(d.core_bright, d.ring_dark), d.code_residual, d.code_purity,
-                                       d.outer.b, kind});
+                                       d.outer.b, d.edge_rms, kind});
             }
             progress.update(k + 1);
         }
@@ -257,9 +259,9 @@ int cmd_filter_study(int argc, char** argv) {
     std::printf("| inner-segment filter (d range) | %.2f %% | %.1f %% |\n", pct(kept_inner, markers.size()),
                 pct(rej_inner, distractors.size()));
     std::printf("| + minimum radius | | %.1f %% |\n", pct(rej_inner_radius, distractors.size()));
-    std::printf("| + radial structure | %.2f %% | %.1f %% |\n", pct(kept_profile, markers.size()),
+    std::printf("| + radial structure and edge roundness | %.2f %% | %.1f %% |\n", pct(kept_profile, markers.size()),
                 pct(rej_profile, distractors.size()));
-    std::printf("| + code check (all defaults) | %.2f %% | %.1f %% |\n", pct(kept, markers.size()),
+    std::printf("| + code check (all defaults) | %.2f %% | %.2f %% |\n", pct(kept, markers.size()),
                 pct(rej_all, distractors.size()));
 
     if (args.has("out")) {
@@ -267,10 +269,10 @@ int cmd_filter_study(int argc, char** argv) {
         std::filesystem::create_directories(dir);
         std::ofstream f(dir + "/filter_samples.csv");
         if (!f) throw std::runtime_error(dir + "/filter_samples.csv: cannot open for writing");
-        f << "set,group,diameter,a,b,d,profile,code_confidence,code_residual,code_purity\n";
+        f << "set,group,diameter,a,b,d,profile,code_confidence,code_residual,code_purity,edge_rms\n";
         auto row = [&](const char* set, const Sample& s) {
             f << set << ',' << s.group << ',' << s.diameter << ',' << s.a << ',' << s.b << ',' << s.d << ','
-              << s.profile << ',' << s.code_confidence << ',' << s.spread << ',' << s.purity << '\n';
+              << s.profile << ',' << s.code_confidence << ',' << s.spread << ',' << s.purity << ',' << s.edge << '\n';
         };
         for (const Sample& s : markers) row("marker", s);
         for (const Sample& s : distractors) row("distractor", s);

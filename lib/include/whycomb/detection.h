@@ -31,6 +31,7 @@ struct Detection {
     double code_purity = 0;        // worst half-cell's closeness to printed black/white, 0..1
     double core_bright = 0;        // radial structure check (marker_profile.h)
     double ring_dark = 0;
+    double edge_rms = 0;           // outer edge's deviation from the ellipse, in radii
     double contrast = 0;           // (mean white - mean black) / full scale
     std::int64_t outer_pixels = 0; // pixels of the dark ring segment (with the code teeth)
     std::int64_t inner_pixels = 0; // pixels of the bright centre segment

@@ -51,6 +51,11 @@ struct DetectorParams {
     // bright and of ring samples that must be dark. 0 disables it. Higher rejects more comb
     // cells with curled larvae; lower tolerates specks of dirt on the marker.
     double min_profile = 0.75;
+    // Outer-edge roundness (marker_profile.h): the edge's RMS deviation from the fitted ellipse
+    // may be at most edge_rms_abs + edge_rms_px / radius (in radii). Printed discs stay near
+    // 0.003-0.02, hexagonal comb cells near 0.04; small markers digitise coarsely.
+    double edge_rms_abs = 0.01;
+    double edge_rms_px = 0.3;
 
     // Read the ID and orientation from the code teeth (WhyCode only).
     bool decode_id = true;
@@ -70,8 +75,8 @@ struct DetectorParams {
     // 1 - code_purity_px / b, at least min_code_purity and at most 0.7 (b = semi-minor axis,
     // px), since small or tilted markers blur their teeth. Bright blobs off the centre of a comb
     // cell shade the annulus half and half but fail it on some radius.
-    double min_code_purity = 0.3;
-    double code_purity_px = 6.0;
+    double min_code_purity = 0.25;
+    double code_purity_px = 6.5;
     // Replace the binary centroid by an edge-weighted sub-pixel centre. Costs O(marker area).
     bool subpixel_refine = true;
 
