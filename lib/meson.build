@@ -8,9 +8,11 @@ whycomb_sources = files(
   'src/inner_filter.cpp',
   'src/code_reader.cpp',
   'src/circle_detector.cpp',
+  'src/marker_profile.cpp',
   'src/marker_renderer.cpp',
   'src/conv_tracker.cpp',
   'src/tracker.cpp',
+  'src/marker_generator.cpp',
 )
 subdir('src/synth')   # appends the synthetic comb and hive renderer
 subdir('src/eval')    # appends the evaluation metrics
@@ -24,7 +26,7 @@ whycomb_dep = declare_dependency(link_with : libwhycomb, include_directories : w
   dependencies : [eigen_dep])
 
 # File and plot I/O for the tools and tests (OpenCV).
-whycomb_io_sources = files('io/frame_source.cpp')
+whycomb_io_sources = files('io/frame_source.cpp', 'io/track_csv.cpp')
 subdir('io')          # appends more I/O sources
 libwhycomb_io = static_library('whycomb_io', whycomb_io_sources,
   include_directories : [whycomb_inc, include_directories('io')],

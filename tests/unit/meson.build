@@ -1,6 +1,7 @@
-unit_sources = files('test_necklace.cpp', 'test_detector.cpp')
+unit_sources = files('test_necklace.cpp', 'test_detector.cpp', 'test_tracker.cpp')
 subdir('synth')   # appends synth tests
 subdir('eval')    # appends evaluation tests
+subdir('gen')     # appends marker generator tests
 unit_tests = executable('unit_tests', unit_sources,
   dependencies : [whycomb_dep, whycomb_io_dep, gtest_dep, threads_dep])
 test('unit', unit_tests, timeout : 900)

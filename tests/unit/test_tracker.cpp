@@ -190,7 +190,9 @@ TEST(Tracker, FollowsSeveralMarkersInStableSlots) {
         for (const auto& m : r.markers) {
             EXPECT_EQ(m.state, TrackState::Detected);
             // Slot k keeps the marker it started with.
-            if (f > 0) EXPECT_NEAR(m.x, tracker.last().markers[static_cast<std::size_t>(m.slot)].x, 1e-9);
+            if (f > 0) {
+                EXPECT_NEAR(m.x, tracker.last().markers[static_cast<std::size_t>(m.slot)].x, 1e-9);
+            }
         }
     }
 }

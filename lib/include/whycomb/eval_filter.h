@@ -1,0 +1,34 @@
+// The filter rejection rate of Sec. IV-F: of the candidates that passed the detector's geometric
+// tests, the fraction the inner-segment filter and the radius check removed.
+//
+// The paper measured it on frames with known false positives only ("the inner ellipse filter
+// removed 81.2 % of the false detections, and a subsequent size check improved the rejection rate
+// to 98.7 %"). Over a whole sequence the accepted candidates include the true marker, so the rate
+// is computed twice by the evaluation: over all frames, and over the marker-free frames, where
+// every accepted candidate is a false detection that got through.
+#pragma once
+
+#include <cstdint>
+
+#include "whycomb/circle_detector.h"
+
+namespace whycomb::eval {
+
+struct FilterTally {
+    std::int64_t frames = 0;                 // detector runs added
+    std::int64_t accepted = 0;               // candidates accepted as markers
+    std::int64_t rejected_inner_filter = 0;  // removed by the inner-segment filter
+    std::int64_t rejected_radius = 0;        // removed by the radius (size) check
+    std::int64_t frames_with_accepted = 0;   // runs that accepted at least one candidate
+
+    // Adds the counters of one detector run (one frame).
+    void add(const DetectorStats& stats);
+};
+
+// (rejected_inner_filter + rejected_radius) / (rejected_inner_filter + rejected_radius + accepted);
+// NaN when nothing reached the filters.
+double filter_rejection_rate(const FilterTally& t);
+// The first stage alone: rejected_inner_filter / (same denominator).
+double inner_filter_rejection_rate(const FilterTally& t);
+
+}  // namespace whycomb::eval

@@ -1,0 +1,32 @@
+#include <limits>
+
+#include "whycomb/eval_filter.h"
+
+namespace whycomb::eval {
+
+void FilterTally::add(const DetectorStats& stats) {
+    ++frames;
+    accepted += stats.accepted;
+    rejected_inner_filter += stats.rejected_inner_filter;
+    rejected_radius += stats.rejected_radius;
+    if (stats.accepted > 0) ++frames_with_accepted;
+}
+
+namespace {
+
+double share(std::int64_t part, const FilterTally& t) {
+    const std::int64_t reached = t.rejected_inner_filter + t.rejected_radius + t.accepted;
+    return reached == 0 ? std::numeric_limits<double>::quiet_NaN()
+                        : static_cast<double>(part) / static_cast<double>(reached);
+}
+
+}  // namespace
+
+double filter_rejection_rate(const FilterTally& t) {
+    return share(t.rejected_inner_filter + t.rejected_radius, t);
+}
+double inner_filter_rejection_rate(const FilterTally& t) {
+    return share(t.rejected_inner_filter, t);
+}
+
+}  // namespace whycomb::eval

@@ -1,0 +1,35 @@
+// The filter rejection rate of Sec. IV-F accumulated over detector runs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "whycomb/eval_filter.h"
+
+using namespace whycomb;
+using namespace whycomb::eval;
+
+// Run 1: 1 accepted, 3 removed by the inner filter, 1 by the radius check; run 2: 0, 4, 1.
+// Reached the filters: (1+3+1) + (0+4+1) = 10; removed 3+1+4+1 = 9 -> 90 %; inner filter alone
+// 3+4 = 7 -> 70 %. (Paper: 81.2 % by the inner filter, 98.7 % with the size check.)
+TEST(EvalFilter, RejectionRateAccumulatesOverTheSequence) {
+    DetectorStats a, b;
+    a.accepted = 1;
+    a.rejected_inner_filter = 3;
+    a.rejected_radius = 1;
+    a.rejected_circularity = 50;  // geometric tests come before the filters: not counted
+    b.rejected_inner_filter = 4;
+    b.rejected_radius = 1;
+    FilterTally t;
+    t.add(a);
+    t.add(b);
+    EXPECT_EQ(t.frames, 2);
+    EXPECT_EQ(t.frames_with_accepted, 1);
+    EXPECT_DOUBLE_EQ(filter_rejection_rate(t), 0.9);
+    EXPECT_DOUBLE_EQ(inner_filter_rejection_rate(t), 0.7);
+}
+
+TEST(EvalFilter, UndefinedWhenNothingReachedTheFilters) {
+    FilterTally t;
+    t.add(DetectorStats{});
+    EXPECT_TRUE(std::isnan(filter_rejection_rate(t)));
+}
