@@ -11,6 +11,7 @@ whycomb_sources = files(
   'src/marker_profile.cpp',
   'src/marker_renderer.cpp',
   'src/conv_tracker.cpp',
+  'src/edge_tracker.cpp',
   'src/tracker.cpp',
   'src/marker_generator.cpp',
 )

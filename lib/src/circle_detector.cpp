@@ -24,12 +24,14 @@ struct Box {
     int x0, y0, x1, y1;  // inclusive
 };
 
-// The van der Corput-like sweep of the reference detectors: 1/2, 1/4, 3/4, 1/8, 3/8, ...
-double sweep_fraction(int n) {
-    int div = 1;
-    while (div * 2 <= n + 1) div *= 2;
-    const double step = 1.0 / div;
-    return step * ((n + 1) - div) + step / 2;
+// Threshold offsets tried around the base threshold when the search fails, in sixteenths of the
+// grey range: nearest first, since lighting drifts more often than it jumps. The reference
+// detectors sweep 1/2, 1/4, 3/4, 1/8, ... one level per frame; we try several per frame and
+// continue the sweep in the next frame where this one stopped.
+constexpr int kSweepSteps = 14;  // +-1 .. +-7
+int sweep_offset(int n) {
+    const int k = n % kSweepSteps;
+    return (k / 2 + 1) * (k % 2 ? 1 : -1);
 }
 
 }  // namespace
@@ -475,13 +477,13 @@ struct CircleDetector::Impl {
     template <class Pixel>
     void full(const ImageViewT<Pixel>& img, const ImageView& any, int wanted) {
         const Box box{0, 0, W - 1, H - 1};
+        const int range = any.max_value() + 1;
+        const int base = global_threshold >= 0 ? global_threshold : range / 2;
         for (int attempt = 0; attempt < p.threshold_attempts && wanted > 0; ++attempt) {
-            int thr;
-            if (attempt == 0 && global_threshold >= 0) {
-                thr = global_threshold;
-            } else {
-                thr = static_cast<int>(std::lround(sweep_fraction(sweep_index) * (any.max_value() + 1)));
-                sweep_index = (sweep_index + 1) % 31;  // 1/2 .. 31/32
+            int thr = base;
+            if (attempt > 0) {
+                thr = std::clamp(base + sweep_offset(sweep_index) * range / 16, 1, range - 1);
+                sweep_index = (sweep_index + 1) % kSweepSteps;
             }
             ++stats.full_frame_passes;
             wanted -= scan(img, any, thr, box, full_step(), false, 0, 0, 0, wanted);

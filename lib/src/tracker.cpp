@@ -1,6 +1,7 @@
 #include "whycomb/tracker.h"
 
 #include "whycomb/conv_tracker.h"
+#include "whycomb/edge_tracker.h"
 
 #include <algorithm>
 #include <cmath>
@@ -41,6 +42,7 @@ std::string validate(const TrackerParams& p) {
     if (!(p.search_window >= 0.5 && p.search_window <= 20)) return "search_window must be 0.5..20 radii";
     if (!(p.min_correlation >= 0 && p.min_correlation <= 1)) return "min_correlation must be 0..1";
     if (p.lost_after < 0) return "lost_after must be >= 0";
+    if (!(p.max_speed >= 0)) return "max_speed must be >= 0";
     return {};
 }
 
@@ -51,10 +53,11 @@ struct Slot {
     bool active = false;      // has ever been initialised by a detection (and not dropped)
     MarkerResult r;           // last result
     double vx = 0, vy = 0;    // velocity, px per frame
-    double last_x = 0, last_y = 0;
     int threshold = -1;
-    ConvTracker conv;
-    int lost_frames = 0;      // consecutive lost frames
+    double contrast = 0;      // of the last detection: the printed marker's, under this light
+    ConvTracker conv;         // the paper's intensity kernel (the convolution baseline)
+    EdgeRingTracker edge;     // the occlusion-robust edge kernel (the fusion)
+    int lost_frames = 0;      // consecutive lost frames: how long since it was last seen
 };
 
 }  // namespace
@@ -82,10 +85,13 @@ struct Tracker::Impl {
 
     static DetectorParams detector_params(const TrackerParams& p) {
         DetectorParams d = p.detector;
-        // With a target ID, look for a few candidates so other markers do not hide the queen.
-        d.max_markers = std::max(d.max_markers, p.target_id > 0 ? p.max_markers + 2 : p.max_markers);
+        // A few candidates beyond the followed markers, so that look-alikes found first in the
+        // scan do not hide the marker: association picks among them.
+        d.max_markers = std::max(d.max_markers, p.max_markers + kSpareCandidates);
         return d;
     }
+
+    static constexpr int kSpareCandidates = 3;
 
     void reset() {
         for (Slot& s : slots) s = Slot{};
@@ -107,7 +113,22 @@ struct Tracker::Impl {
 
     bool id_acceptable(int id) const { return p.target_id == 0 || id == p.target_id || id == 0; }
 
-    void accept_detection(Slot& s, int slot_index, const Detection& d) {
+    // How much a detection looks like a printed marker: its contrast and how clearly its code
+    // reads. Picks the marker among look-alikes when nothing is followed yet.
+    static double quality(const Detection& d) { return d.contrast * (0.5 + 0.5 * d.id_confidence); }
+
+    // Whether a detection can be the marker a slot follows: the same ID when both are read, a
+    // similar size and a print contrast not far below the marker's own.
+    bool same_marker(const Slot& s, const Detection& d) const {
+        if (s.r.id != 0 && d.id != 0 && d.id != s.r.id) return false;
+        if (s.r.a > 0 && std::abs(d.outer.a / s.r.a - 1.0) > kSizeTolerance) return false;
+        if (s.contrast > 0 && d.contrast < kContrastFloor * s.contrast) return false;
+        return true;
+    }
+    static constexpr double kSizeTolerance = 0.35;  // marker radius may change by tilt and zoom
+    static constexpr double kContrastFloor = 0.6;   // fog lowers contrast only slowly
+
+    void accept_detection(Slot& s, int slot_index, const Detection& d, const ImageView& img) {
         const bool had_position = s.active && s.r.state != TrackState::Lost;
         const double px = s.r.x, py = s.r.y;
         s.active = true;
@@ -124,11 +145,20 @@ struct Tracker::Impl {
         if (p.detector.family == MarkerFamily::WhyCon || !p.detector.decode_id) s.r.confidence = 1.0;
         s.r.frames_since_detection = 0;
         s.threshold = d.threshold;
+        // The print's contrast under the current light: fog changes it slowly, partial
+        // occlusion lowers single readings, so keep a slowly decaying maximum.
+        s.contrast = std::max(d.contrast, 0.9 * s.contrast);
         s.lost_frames = 0;
         update_velocity(s, had_position, px, py);
         // Each accepted detection re-initialises the convolution kernel (paper Fig. 7); the
         // convolution baseline keeps its first kernel.
         if (p.method != Method::Convolution || !s.conv.initialised()) s.conv.init(d.outer, p.detector.family);
+        if (p.method == Method::WhyComb) {
+            Ellipse at = d.outer;
+            at.x = d.x;
+            at.y = d.y;
+            s.edge.init(at, img);
+        }
     }
 
     void update_velocity(Slot& s, bool had_position, double px, double py) {
@@ -190,41 +220,47 @@ struct Tracker::Impl {
         }
         used.assign(dets.size(), 0);
 
-        // Associate detections with slots: by ID when both are known, else the nearest one
-        // within the search window.
+        // Associate detections with slots: by ID when both are known, then by appearance (a
+        // marker keeps its size and its print contrast), then the nearest within the window.
         for (std::size_t si = 0; si < slots.size(); ++si) {
             Slot& s = slots[si];
             if (!s.active) continue;
             double px, py;
             predict(s, px, py);
-            const double gate = (p.search_window + 1.0) * std::max(s.r.a, p.detector.min_radius);
+            const double r = std::max(s.r.a, p.detector.min_radius);
+            double gate = (p.search_window + 1.0) * r;
+            // A hidden marker may have walked on: the gate grows with the frames since it was seen.
+            if (s.r.state == TrackState::Lost)
+                gate = p.max_speed > 0 ? gate + p.max_speed * r * s.lost_frames : 1e300;
             int best = -1;
             double best_d = 1e300;
             for (std::size_t k = 0; k < dets.size(); ++k) {
-                if (used[k] || !id_acceptable(dets[k].id)) continue;
-                if (s.r.id != 0 && dets[k].id != 0 && dets[k].id != s.r.id) continue;
+                if (used[k] || !id_acceptable(dets[k].id) || !same_marker(s, dets[k])) continue;
                 const double d = std::hypot(dets[k].x - px, dets[k].y - py);
-                const bool ok = d <= gate || s.r.state == TrackState::Lost || p.method == Method::WhyCode;
+                const bool ok = d <= gate || p.method == Method::WhyCode;
                 if (ok && d < best_d) { best_d = d; best = static_cast<int>(k); }
             }
             if (best >= 0 && !(p.method == Method::Convolution && s.conv.initialised())) {
                 used[static_cast<std::size_t>(best)] = 1;
-                accept_detection(s, static_cast<int>(si), dets[static_cast<std::size_t>(best)]);
+                accept_detection(s, static_cast<int>(si), dets[static_cast<std::size_t>(best)], img);
                 continue;
             }
             track_without_detection(s, img);
         }
-        // Unassigned detections start free slots (a target ID must match when it is known).
-        for (std::size_t k = 0; k < dets.size(); ++k) {
-            if (used[k] || !id_acceptable(dets[k].id)) continue;
-            if (p.target_id > 0 && dets[k].id != p.target_id) continue;
-            for (std::size_t si = 0; si < slots.size(); ++si)
-                if (!slots[si].active) {
-                    used[k] = 1;
-                    slots[si].r = MarkerResult{};
-                    accept_detection(slots[si], static_cast<int>(si), dets[k]);
-                    break;
-                }
+        // Free slots take the best remaining detections (a target ID must match when known).
+        for (std::size_t si = 0; si < slots.size(); ++si) {
+            if (slots[si].active) continue;
+            int best = -1;
+            double best_q = -1;
+            for (std::size_t k = 0; k < dets.size(); ++k) {
+                if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
+                const double q = quality(dets[k]);
+                if (q > best_q) { best_q = q; best = static_cast<int>(k); }
+            }
+            if (best < 0) break;
+            used[static_cast<std::size_t>(best)] = 1;
+            slots[si].r = MarkerResult{};
+            accept_detection(slots[si], static_cast<int>(si), dets[static_cast<std::size_t>(best)], img);
         }
         for (const Slot& s : slots)
             if (s.active) result.markers.push_back(s.r);
@@ -233,37 +269,50 @@ struct Tracker::Impl {
 
     void track_without_detection(Slot& s, const ImageView& img) {
         const double px0 = s.r.x, py0 = s.r.y;
+        s.r.frames_since_detection++;
         if (p.method == Method::WhyCode || !s.conv.initialised() || img.empty()) {
             set_lost(s);
             return;
         }
-        if (p.method == Method::WhyComb &&
-            (s.r.state == TrackState::Lost || s.r.frames_since_detection >= p.lost_after)) {
-            // An honest tracker stays lost until the detector finds the marker again.
-            s.r.frames_since_detection++;
-            set_lost(s);
+        const bool fusion = p.method == Method::WhyComb;
+        if (fusion && s.r.frames_since_detection > p.lost_after) {
+            set_lost(s);  // a bound on how long the kernel alone may hold a marker
             return;
         }
         double px, py;
         predict(s, px, py);
-        const double half = p.search_window * std::max(s.conv.shape().a, 2.0);
-        const ConvMatch m = s.conv.match(img, px, py, half);
-        s.r.frames_since_detection++;
-        if (!m.valid) {
+        const double r = std::max(s.conv.shape().a, 2.0);
+        // The marker cannot have moved further than its plausible speed allows since it was
+        // last seen; the window is no larger, so the kernel cannot jump to a look-alike.
+        double half = p.search_window * r;
+        if (fusion && p.max_speed > 0) half = std::min(half, p.max_speed * r * (1 + s.lost_frames) + 2.0);
+        ConvMatch m = fusion && s.edge.initialised() ? s.edge.match(img, px, py, half)
+                                                     : s.conv.match(img, px, py, half);
+        if (fusion && s.r.state == TrackState::Lost && !(m.valid && m.score >= p.min_correlation) &&
+            s.edge.initialised()) {
+            // A hidden marker may have walked on: look further, but take only clear evidence.
+            const double far =
+                std::min(half + p.max_speed * r * s.lost_frames, kReacquireWindow * p.search_window * r);
+            if (far > half) {
+                m = s.edge.match(img, px, py, far);
+                if (m.valid && m.score < p.min_correlation + kReacquireMargin) m.valid = false;
+            }
+        }
+        if (!m.valid || (fusion && m.score < p.min_correlation)) {
             set_lost(s);
             return;
         }
-        if (p.method == Method::WhyComb && m.score < p.min_correlation) {
-            set_lost(s);
-            return;
-        }
+        const bool had_position = s.r.state != TrackState::Lost;
         s.r.state = TrackState::Tracked;
         s.r.x = m.x;
         s.r.y = m.y;
         s.r.confidence = std::clamp(m.score, 0.0, 1.0);
         s.lost_frames = 0;
-        update_velocity(s, true, px0, py0);
+        update_velocity(s, had_position, px0, py0);
     }
+
+    static constexpr double kReacquireWindow = 3.0;   // at most this many search windows
+    static constexpr double kReacquireMargin = 0.2;   // extra edge score to resume from lost
 };
 
 Tracker::Tracker(const TrackerParams& params) : impl_(std::make_unique<Impl>(params)) {}

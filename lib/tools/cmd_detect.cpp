@@ -18,8 +18,8 @@ int cmd_detect(int argc, char** argv) {
         std::fprintf(f,
                      "usage: whycomb detect [options] IMAGE...\n\n"
                      "Detects markers in PNG/JPEG/TIFF images (8/16-bit grey or colour) and prints CSV:\n"
-                     "file,id,x,y,angle,radius,a,b,axis_angle,threshold,inner_d,contrast,id_confidence\n"
-                     "(x, y: pixel-centre convention, the centre of pixel (0,0) is (0,0); angle in radians,\n"
+                     "file,id,x,y,angle,radius,a,b,axis_angle,threshold,inner_d,contrast,id_confidence,code_purity,\n"
+                     "code_residual,edge_rms (x, y: pixel-centre convention, the centre of pixel (0,0) is (0,0); angle in radians,\n"
                      "x right, y down; id 0 = no code read).\n\noptions:\n%s"
                      "  --no-header           omit the CSV header line\n",
                      detector_option_help().c_str());
@@ -29,7 +29,9 @@ int cmd_detect(int argc, char** argv) {
     if (!args.has("max-markers")) p.max_markers = 64;
     CircleDetector detector(p);
     if (!args.flag("no-header"))
-        std::printf("file,id,x,y,angle,radius,a,b,axis_angle,threshold,inner_d,contrast,id_confidence\n");
+        std::printf(
+            "file,id,x,y,angle,radius,a,b,axis_angle,threshold,inner_d,contrast,id_confidence,code_purity,"
+            "code_residual,edge_rms\n");
     int status = 0;
     std::vector<Detection> found;
     for (const std::string& path : args.positional()) {
@@ -46,9 +48,9 @@ int cmd_detect(int argc, char** argv) {
                                    : ImageView(img.ptr<std::uint8_t>(), img.cols, img.rows, img.step);
         detector.detect(view, {}, found);
         for (const Detection& d : found)
-            std::printf("%s,%d,%.4f,%.4f,%.5f,%.3f,%.3f,%.3f,%.5f,%d,%.4f,%.3f,%.3f\n", path.c_str(), d.id, d.x,
-                        d.y, d.angle, d.radius(), d.outer.a, d.outer.b, d.outer.axis_angle, d.threshold, d.inner_d,
-                        d.contrast, d.id_confidence);
+            std::printf("%s,%d,%.4f,%.4f,%.5f,%.3f,%.3f,%.3f,%.5f,%d,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f\n", path.c_str(), d.id,
+                        d.x, d.y, d.angle, d.radius(), d.outer.a, d.outer.b, d.outer.axis_angle, d.threshold,
+                        d.inner_d, d.contrast, d.id_confidence, d.code_purity, d.code_residual, d.edge_rms);
     }
     return status;
 }

@@ -104,8 +104,9 @@ std::string count_mismatch(const std::string& truth, long truth_frames, const st
 }  // namespace
 
 int cmd_eval(int argc, char** argv) {
-    auto with_value = detector_option_names();
-    with_value.insert({"truth", "out", "methods", "target-id", "threshold"});
+    auto with_value = tracker_option_names();
+    with_value.erase("method");
+    with_value.insert({"truth", "out", "methods", "threshold"});
     Args args(argc, argv, with_value, {"no-filter", "no-progress"});
     if (args.help() || args.positional().size() != 1 || !args.has("truth") || !args.has("out")) {
         std::FILE* f = args.help() ? stdout : stderr;
@@ -127,11 +128,7 @@ int cmd_eval(int argc, char** argv) {
     results.threshold_px = args.num("threshold", eval::kPaperPrecisionThresholdPx);
     if (!(results.threshold_px > 0)) throw std::invalid_argument("option --threshold: must be > 0 px");
 
-    TrackerParams base;
-    base.detector = detector_params_from(args);
-    base.target_id = static_cast<int>(args.integer("target-id", 0));
-    const std::string invalid = validate(base);
-    if (!invalid.empty()) throw std::invalid_argument(invalid);
+    const TrackerParams base = tracker_params_from(args);  // validated; the method is set per run
     results.settings = settings_line(base);
     const std::vector<Method> methods = parse_methods(args.str("methods", "whycode,convolution,whycomb"));
 

@@ -28,12 +28,13 @@ void usage(std::FILE* f) {
                  "  --target-id K         follow only the marker with this ID (default 0: any)\n"
                  "  --markers N           markers followed at once (default 1)\n"
                  "  --search-window R     convolution search half-window, in marker radii (default %.1f)\n"
-                 "  --min-correlation C   lowest accepted correlation of the convolution tracker (default %.2f)\n"
+                 "  --min-correlation C   lowest match score of the tracker kernel, 0..1 (default %.2f)\n"
                  "  --lost-after N        frames tracked without a detection before `lost` (default %d)\n"
+                 "  --max-speed V         fastest motion of a hidden marker, radii per frame (default %.2f)\n"
                  "  --quiet               no progress bar\n\n"
                  "detector options:\n%s",
                  track_csv_header(), TrackerParams{}.search_window, TrackerParams{}.min_correlation,
-                 TrackerParams{}.lost_after, detector_option_help().c_str());
+                 TrackerParams{}.lost_after, TrackerParams{}.max_speed, detector_option_help().c_str());
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ DetectorParams detector_params_from(const Args& a) {
 
 std::set<std::string> tracker_option_names() {
     auto names = detector_option_names();
-    for (const char* n : {"method", "target-id", "markers", "search-window", "min-correlation", "lost-after"})
+    for (const char* n : {"method", "target-id", "markers", "search-window", "min-correlation", "lost-after", "max-speed"})
         names.insert(n);
     return names;
 }
@@ -58,6 +58,7 @@ TrackerParams tracker_params_from(const Args& args) {
     p.search_window = args.num("search-window", p.search_window);
     p.min_correlation = args.num("min-correlation", p.min_correlation);
     p.lost_after = static_cast<int>(args.integer("lost-after", p.lost_after));
+    p.max_speed = args.num("max-speed", p.max_speed);
     const std::string err = validate(p);
     if (!err.empty()) throw std::invalid_argument(err);
     return p;

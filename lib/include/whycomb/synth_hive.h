@@ -111,6 +111,7 @@ struct HiveScenario {
     bool motion_blur = false;              // smear moving bees over the exposure
 };
 
+// A sequence to render. The defaults are a generic busy scene; preset_config() gives the presets.
 struct HiveConfig {
     int width = 1600, height = 1200;
     int frames = 875;
@@ -152,8 +153,9 @@ public:
 
     const HiveConfig& config() const;
     int frames() const;
-    // Renders frame 0..frames()-1. Frames are cheapest in increasing order; any order gives
-    // the same pixels (the scene is replayed from the start when going back).
+    // Renders frame 0..frames()-1 (else throws std::out_of_range). Frames are cheapest in
+    // increasing order; any order gives the same pixels (the scene is replayed from the start
+    // when going back).
     Image8 render(int frame, FrameTruth* truth = nullptr);
     // The truth of a frame without rendering it.
     FrameTruth truth(int frame);

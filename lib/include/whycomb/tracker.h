@@ -41,12 +41,18 @@ struct TrackerParams {
     int max_markers = 1;
     // Convolution search window half-size, in marker radii around the predicted position.
     double search_window = 2.0;
-    // Zero-mean normalised correlation below which the convolution tracker does not accept a
-    // match (0..1). Higher declares `lost` sooner under occlusion; lower drifts onto the comb.
-    double min_correlation = 0.55;
+    // Lowest match score for the kernel to hold a marker (0..1). For the fusion it is the
+    // fraction of the marker's outer edge still seen (edge_tracker.h); for the convolution
+    // baseline the correlation coefficient (conv_tracker.h), which the baseline never rejects.
+    // Higher declares `lost` sooner under occlusion; lower drifts onto the comb.
+    double min_correlation = 0.25;
     // Frames a marker may stay `tracked` without any detection before it is declared `lost`.
     // Bounds the drift of a fully hidden marker.
-    int lost_after = 25;
+    int lost_after = 300;
+    // Fastest plausible motion of a hidden marker, in marker radii per frame. A lost marker is
+    // re-acquired only within the window grown by this much per frame since it was last seen,
+    // so look-alikes elsewhere on the comb are not taken for it. 0 = anywhere at once.
+    double max_speed = 0.5;
 };
 // Empty when valid, else what is wrong.
 std::string validate(const TrackerParams& params);

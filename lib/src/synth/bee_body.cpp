@@ -75,7 +75,7 @@ void shade(const std::vector<Part>& parts, double U, double V, double px_per_mm,
     alpha = 0;
     for (const Part& p : parts) {
         const double du = U - p.u, dv = V - p.v;
-        const double reach = p.a + 1 / px_per_mm;
+        const double reach = std::max(p.a, p.b) + 1 / px_per_mm;
         if (du * du + dv * dv > reach * reach) continue;
         const double pu = p.cos_angle * du + p.sin_angle * dv, pv = -p.sin_angle * du + p.cos_angle * dv;
         const double a = p.opacity * coverage(ellipse_distance(pu, pv, p.a, p.b) * px_per_mm);
@@ -126,7 +126,7 @@ void rasterise(const Bee& bee, int x0, int y0, int x1, int y1, Sink&& sink) {
 // Pixel box of everything the bee can touch.
 void bee_box(const Bee& bee, int& x0, int& y0, int& x1, int& y1) {
     double reach = 0;
-    for (const Part& p : body_parts(bee)) reach = std::max(reach, std::hypot(p.u, p.v) + p.a);
+    for (const Part& p : body_parts(bee)) reach = std::max(reach, std::hypot(p.u, p.v) + std::max(p.a, p.b));
     reach = reach * bee.px_per_mm + 0.5 * std::hypot(bee.blur_dx, bee.blur_dy) + 2;
     x0 = static_cast<int>(std::floor(bee.x - reach));
     y0 = static_cast<int>(std::floor(bee.y - reach));

@@ -198,8 +198,7 @@ CombLayout lay_out_comb(int width, int height, const CombParams& params) {
 
     const double area_100cm2 = width * height / (params.px_per_mm * params.px_per_mm) / 1e4;
     auto scatter = [&](DistractorKind kind, double density) {
-        std::poisson_distribution<int> count(density * area_100cm2);
-        for (int n = count(rng); n > 0; --n)
+        for (int n = poisson(rng, density * area_100cm2); n > 0; --n)
             L.debris.push_back(make_debris(kind, width, height, params, rng));
     };
     scatter(DistractorKind::DarkDebris, params.dark_debris);

@@ -20,7 +20,8 @@ struct CellSpec {
     double light = 8;       // one-sided illumination across the interior
     // The content (larva, cap, pollen, glint), centred at the cell centre + (ox, oy).
     double ox = 0, oy = 0;
-    double body = 0;                   // disc radius (ring larva, pollen, glint) or curl radius (C larva)
+    // Disc radius (ring larva, pollen, glint), curl radius (C larva) or crevice width (cap, px).
+    double body = 0;
     double tube = 0;                   // half thickness of a C-shaped larva
     double gap_dir = 0, gap_half = 0;  // direction and half-angle of the C's opening, radians
     double grey = 0;                   // content brightness
@@ -33,8 +34,8 @@ struct DebrisSpec {
     double x = 0, y = 0, a = 0, b = 0, angle = 0;  // outer ellipse
     double grey = 0;                               // body brightness
     double opacity = 1;
-    // Bright spots of dark debris, the bright face of bright debris (rim = a - inner_a),
-    // the veins of a wing.
+    // Inner parts, grey `inner_grey`: the bright spots of dark debris, the bright face of bright
+    // debris (inside a dark rim), the veins of a wing.
     int spots = 0;
     double spot_x[2] = {0, 0}, spot_y[2] = {0, 0}, spot_r[2] = {0, 0};  // relative to the centre, px
     double inner_grey = 0;

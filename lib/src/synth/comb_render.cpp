@@ -89,12 +89,11 @@ void draw_cells(Canvas& canvas, const CombLayout& L, const CombTextures& tex) {
                 const int ic = static_cast<int>(std::lround(qx / g.spacing - 0.5 * (j & 1)));
                 for (int i = ic - 1; i <= ic + 1; ++i) cand[n++] = &L.cell(i, j);
             }
+            double d2[12];
             int best = 0;
-            double best_d2 = 1e300;
             for (int k = 0; k < n; ++k) {
-                const double d2 =
-                    (qx - cand[k]->qx) * (qx - cand[k]->qx) + (qy - cand[k]->qy) * (qy - cand[k]->qy);
-                if (d2 < best_d2) best_d2 = d2, best = k;
+                d2[k] = (qx - cand[k]->qx) * (qx - cand[k]->qx) + (qy - cand[k]->qy) * (qy - cand[k]->qy);
+                if (d2[k] < d2[best]) best = k;
             }
             const CellSpec& c = *cand[best];
             // Distance to the cell's Voronoi boundary: the nearest of the bisectors, with the
@@ -104,9 +103,7 @@ void draw_cells(Canvas& canvas, const CombLayout& L, const CombTextures& tex) {
             for (int k = 0; k < n; ++k) {
                 if (k == best) continue;
                 const double ex = cand[k]->qx - c.qx, ey = cand[k]->qy - c.qy;
-                const double d2 =
-                    (qx - cand[k]->qx) * (qx - cand[k]->qx) + (qy - cand[k]->qy) * (qy - cand[k]->qy);
-                const double e = (d2 - best_d2) / (2 * std::sqrt(ex * ex + ey * ey));
+                const double e = (d2[k] - d2[best]) / (2 * std::sqrt(ex * ex + ey * ey));
                 if (e < e1) {
                     e2 = e1;
                     e1 = e;

@@ -63,6 +63,7 @@ HiveConfig preset_config(HivePreset preset) {
             s.workers_above_queen = 0.2;
             s.court_min = 6;
             s.court_max = 10;
+            s.court_gap_mm = 1.0;
             s.crawl_rate = 0.015;
             s.max_crawlers = 1;
             s.crawl_miss_min_mm = 0.5;

@@ -41,8 +41,7 @@ HiveSimulation::HiveSimulation(const HiveConfig& config)
     tilt_phase_ = uniform(rng_, 0, 2 * M_PI);
 
     const double area_100cm2 = cfg_.width * cfg_.height / (mm_ * mm_) / 1e4;
-    std::poisson_distribution<int> count(s.workers_per_100cm2 * area_100cm2);
-    for (int n = count(rng_); n > 0; --n) {
+    for (int n = poisson(rng_, s.workers_per_100cm2 * area_100cm2); n > 0; --n) {
         Walker w;
         w.x = uniform(rng_, 0, cfg_.width);
         w.y = uniform(rng_, 0, cfg_.height);

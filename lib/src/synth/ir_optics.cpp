@@ -37,8 +37,7 @@ InfraredOptics::InfraredOptics(int width, int height, double px_per_mm, const Hi
     };
     std::vector<Blob> blobs;
     const double area_100cm2 = width * height / (px_per_mm * px_per_mm) / 1e4;
-    std::poisson_distribution<int> count(s.smudges_per_100cm2 * area_100cm2);
-    for (int n = count(rng); n > 0; --n)
+    for (int n = poisson(rng, s.smudges_per_100cm2 * area_100cm2); n > 0; --n)
         blobs.push_back({uniform(rng, 0, width), uniform(rng, 0, height),
                          uniform(rng, 1.5, 12.5) * px_per_mm / 2, uniform(rng, 0.15, 0.5)});
     smudge_ = SmoothField(width, height, [&](double x, double y) {

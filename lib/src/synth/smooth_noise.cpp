@@ -4,6 +4,7 @@
 #include "synth_random.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace whycomb::synth {
 

@@ -1,7 +1,6 @@
 // Smooth random fields for textures, haze and illumination.
 #pragma once
 
-#include <cmath>
 #include <functional>
 #include <random>
 #include <vector>

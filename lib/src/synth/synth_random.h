@@ -24,6 +24,10 @@ inline bool chance(std::mt19937& rng, double p) {
 inline double gaussian(std::mt19937& rng, double sigma) {
     return std::normal_distribution<double>(0, sigma)(rng);
 }
+// Count of events of the given mean (std::poisson_distribution needs a positive one).
+inline int poisson(std::mt19937& rng, double mean) {
+    return mean > 0 ? std::poisson_distribution<int>(mean)(rng) : 0;
+}
 inline int uniform_int(std::mt19937& rng, int lo, int hi) {  // inclusive
     return std::uniform_int_distribution<int>(lo, hi)(rng);
 }

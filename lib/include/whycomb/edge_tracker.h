@@ -1,0 +1,46 @@
+// An occlusion-robust variant of the convolution tracker: the marker's outer edge as a ring of
+// outward normals, correlated with the image gradient.
+//
+// A worker bee over the marker hides most of its disc, and any intensity kernel then matches the
+// bee as much as the marker. But the part of the black-to-white outer edge that stays visible
+// still points away from the true centre: S(c) = sum over the ring points q of
+// max(0, grad I(c + q) . n(q)) is high only where the visible arc sits on the ring, and a bee
+// (dark on dark) adds nothing. The kernel is rotation invariant like the paper's (Sec. III-A),
+// drawn through the last detection's ellipse, and the score is S over its value on that
+// detection: the fraction of the edge that is still seen.
+#pragma once
+
+#include "whycomb/conv_tracker.h"
+#include "whycomb/detection.h"
+#include "whycomb/image_view.h"
+
+#include <vector>
+
+namespace whycomb {
+
+class EdgeRingTracker {
+public:
+    // Builds the ring for this ellipse and measures its full score on `image`, where the marker
+    // was just detected at the ellipse's centre.
+    void init(const Ellipse& marker, const ImageView& image);
+    bool initialised() const { return !dx_.empty() && reference_ > 0; }
+    const Ellipse& shape() const { return shape_; }
+
+    // Best ring position within the square window of half-size `half_window` around (px, py);
+    // score = fraction of the reference edge strength found there (about 0..1).
+    ConvMatch match(const ImageView& image, double px, double py, double half_window) const;
+
+private:
+    template <class Pixel>
+    double score_at(const ImageViewT<Pixel>& img, int x, int y) const;
+    template <class Pixel>
+    ConvMatch match_impl(const ImageViewT<Pixel>& img, double px, double py, double half) const;
+
+    Ellipse shape_;
+    int reach_ = 0;
+    std::vector<int> dx_, dy_;
+    std::vector<float> nx_, ny_;
+    double reference_ = 0;
+};
+
+}  // namespace whycomb
