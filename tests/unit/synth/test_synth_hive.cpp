@@ -134,6 +134,21 @@ TEST(SynthHive, SameSeedGivesTheSameFramesInAnyOrder) {
     EXPECT_NE(other.render(0).pixels, frames[0].pixels);
 }
 
+TEST(SynthHive, ShorterSequenceIsAPrefixOfALongerOne) {
+    synth::HiveConfig c = synth::preset_config(synth::HivePreset::FalsePos);
+    c.width = 320;
+    c.height = 240;
+    synth::HiveSequence whole(c);
+    c.frames = 120;
+    synth::HiveSequence part(c);
+    for (int i = 0; i < part.frames(); ++i) {
+        const synth::FrameTruth a = whole.truth(i), b = part.truth(i);
+        ASSERT_EQ(a.marker_present, b.marker_present) << "frame " << i;
+        ASSERT_EQ(a.x, b.x) << "frame " << i;
+        ASSERT_EQ(a.visible, b.visible) << "frame " << i;
+    }
+}
+
 TEST(SynthHive, TruthWithoutRenderingIsTheRenderedTruth) {
     synth::HiveConfig c = synth::preset_config(synth::HivePreset::Occluded);
     c.width = 480;
@@ -193,7 +208,7 @@ TEST(SynthHive, OccludedHidesTheMarkerOftenAndCleanRarely) {
     EXPECT_GT(hidden, 0);
     EXPECT_GT(partly, 100);
     EXPECT_GT(visibility(synth::HivePreset::Clean, hidden, partly), 0.95);
-    EXPECT_EQ(hidden, 0);
+    EXPECT_LT(hidden, 10);  // of 500 frames: a worker walking over the queen now and then
 }
 
 TEST(SynthHive, FalsePosHasFramesWithoutTheMarker) {
