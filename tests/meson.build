@@ -1,2 +1,6 @@
 gtest_dep = dependency('gtest', main : true)
 subdir('unit')
+if gst_dep.found()
+  subdir('gst')
+  subdir('integration')
+endif

@@ -50,6 +50,7 @@ struct CircleDetector::Impl {
 
     int global_threshold = -1;  // -1: not yet known
     int sweep_index = 0;
+    PixelFormat last_format = PixelFormat::Gray8;
 
     explicit Impl(const DetectorParams& params) { configure(params); }
 
@@ -60,7 +61,12 @@ struct CircleDetector::Impl {
         reader = CodeReader(p.bits, p.min_hamming, p.min_code_confidence);
     }
 
-    void prepare(int w, int h) {
+    void prepare(int w, int h, PixelFormat format) {
+        if (format != last_format) {  // thresholds are in the format's grey units
+            last_format = format;
+            global_threshold = -1;
+            sweep_index = 0;
+        }
         if (w != W || h != H) {
             W = w;
             H = h;
@@ -556,7 +562,7 @@ void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint
     m.found.clear();
     out.clear();
     if (image.empty() || image.width < 3 || image.height < 3) return;
-    m.prepare(image.width, image.height);
+    m.prepare(image.width, image.height, image.format);
     if (image.format == PixelFormat::Gray8) m.detect(image.as8(), image, hints, full_frame);
     else m.detect(image.as16(), image, hints, full_frame);
     out = m.found;
@@ -573,7 +579,7 @@ bool CircleDetector::detect_near(const ImageView& image, const SearchHint& hint,
     m.stats.clear();
     m.found.clear();
     if (image.empty() || image.width < 3 || image.height < 3) return false;
-    m.prepare(image.width, image.height);
+    m.prepare(image.width, image.height, image.format);
     bool ok;
     if (image.format == PixelFormat::Gray8) ok = m.near(image.as8(), image, hint);
     else ok = m.near(image.as16(), image, hint);
