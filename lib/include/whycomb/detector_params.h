@@ -50,11 +50,11 @@ struct DetectorParams {
     // Radial structure check (marker_profile.h): lowest fraction of core samples that must be
     // bright and of ring samples that must be dark. 0 disables it. Higher rejects more comb
     // cells with curled larvae; lower tolerates specks of dirt on the marker.
-    double min_profile = 0.75;
+    double min_profile = 0.8;
     // Outer-edge roundness (marker_profile.h): the edge's RMS deviation from the fitted ellipse
     // may be at most edge_rms_abs + edge_rms_px / radius (in radii). Printed discs stay near
     // 0.003-0.02, hexagonal comb cells near 0.04; small markers digitise coarsely.
-    double edge_rms_abs = 0.01;
+    double edge_rms_abs = 0.005;
     double edge_rms_px = 0.3;
 
     // Read the ID and orientation from the code teeth (WhyCode only).

@@ -1,0 +1,4 @@
+# Benchmarks print numbers for docs/; they are run by hand, not by meson test.
+executable('detector_accuracy', 'detector_accuracy.cpp',
+  include_directories : include_directories('../unit'),
+  dependencies : [whycomb_dep])
