@@ -4,3 +4,6 @@ if gst_dep.found()
   subdir('gst')
   subdir('integration')
 endif
+if get_option('benchmarks')
+  subdir('bench')
+endif

@@ -1,0 +1,53 @@
+#!/bin/bash
+# Records a GigE Vision (or USB3 Vision) camera through whycomb: annotated H.264 video + CSV.
+set -euo pipefail
+
+usage() {
+    cat <<USAGE
+usage: $(basename "$0") [-c CAMERA] [-o VIDEO] [-t CSV] [-n FRAMES] [-f FPS] [-- WHYCOMB_PROPERTY=VALUE ...]
+
+  aravissrc -> whycomb (overlay, sidecar CSV) -> x264enc -> VIDEO
+
+  -c CAMERA   aravissrc camera-name: an IP address (best for GigE: 192.168.1.20) or a device id;
+              default: the first camera Aravis finds
+  -o VIDEO    annotated video, .mp4, .mkv or .ts (default queen.mp4); .mkv/.ts survive a crash
+  -t CSV      sidecar CSV (default: VIDEO with .csv)
+  -n FRAMES   stop after FRAMES frames (default: run until Ctrl-C, which finishes the file)
+  -f FPS      camera frame rate (AcquisitionFrameRate), if the camera has it
+  after --     whycomb properties, e.g. -- method=whycomb target-id=3 min-radius=8
+
+Needs the aravissrc element (Debian: libaravis-0.8-0) and x264enc (gstreamer1.0-plugins-ugly).
+USAGE
+}
+
+camera='' out=queen.mp4 csv='' frames='' fps=''
+while getopts "c:o:t:n:f:h" opt; do
+    case $opt in
+    c) camera=$OPTARG ;;
+    o) out=$OPTARG ;;
+    t) csv=$OPTARG ;;
+    n) frames=$OPTARG ;;
+    f) fps=$OPTARG ;;
+    h) usage; exit 0 ;;
+    *) usage >&2; exit 2 ;;
+    esac
+done
+shift $((OPTIND - 1))
+[ "${1:-}" = "--" ] && shift
+
+# shellcheck source=pipelines/common.sh
+source "$(dirname "$0")/common.sh"
+need_element aravissrc whycomb x264enc
+csv=${csv:-${out%.*}.csv}
+mux=$(muxer_for "$out")
+
+src=(aravissrc)
+[ -n "$camera" ] && src+=("camera-name=$camera")
+[ -n "$frames" ] && src+=("num-buffers=$frames")
+[ -n "$fps" ] && src+=("features=AcquisitionFrameRate=$fps")
+
+echo "recording to $out and $csv (Ctrl-C to stop)"
+gst-launch-1.0 -e "${src[@]}" ! video/x-raw,format=GRAY8 ! \
+    whycomb overlay=true location="$csv" "$@" ! queue ! videoconvert ! \
+    x264enc tune=zerolatency speed-preset=veryfast ! h264parse ! "$mux" ! filesink location="$out"
+summarise_csv "$csv"
