@@ -1,5 +1,6 @@
 gtest_dep = dependency('gtest', main : true)
 subdir('unit')
+subdir('cli')
 if gst_dep.found()
   subdir('gst')
   subdir('integration')

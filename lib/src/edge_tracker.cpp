@@ -1,5 +1,7 @@
 #include "whycomb/edge_tracker.h"
 
+#include "whycomb/marker_geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -16,25 +18,30 @@ void EdgeRingTracker::init(const Ellipse& marker, const ImageView& image) {
     reference_ = 0;
     const double a = std::max(marker.a, 2.0), b = std::max(marker.b, 2.0);
     const double c = std::cos(marker.axis_angle), s = std::sin(marker.axis_angle);
-    // One sample per pixel of the edge, on the pixel it falls in; its normal is the ellipse's.
-    const int n = std::max(16, static_cast<int>(std::ceil(2 * M_PI * a)));
+    // One sample per pixel of each edge, on the pixel it falls in; its normal is the ellipse's.
+    // The outer edge (dark ring to white paper) points outwards, the sticker's rim (white paper
+    // to the comb or a bee) inwards: a dark bee head matches the first ring only. (The code
+    // annulus' edges were tried too: too faint on blurred 20-px markers to help.)
     std::set<std::pair<int, int>> seen;
-    for (int k = 0; k < n; ++k) {
-        const double t = 2 * M_PI * k / n;
-        const double ex = a * std::cos(t), ey = b * std::sin(t);
-        const double x = c * ex - s * ey, y = s * ex + c * ey;
-        // Normal of the ellipse at t, in its own frame (b cos t, a sin t), rotated.
-        const double mx = b * std::cos(t), my = a * std::sin(t);
-        const double norm = std::hypot(mx, my);
-        const double nxv = (c * mx - s * my) / norm, nyv = (s * mx + c * my) / norm;
-        const int ix = static_cast<int>(std::lround(x)), iy = static_cast<int>(std::lround(y));
-        if (!seen.insert({ix, iy}).second) continue;
-        dx_.push_back(ix);
-        dy_.push_back(iy);
-        nx_.push_back(static_cast<float>(nxv));
-        ny_.push_back(static_cast<float>(nyv));
-    }
-    reach_ = static_cast<int>(std::ceil(a)) + 2;
+    auto add_ring = [&](double scale, double sign) {
+        const int n = std::max(16, static_cast<int>(std::ceil(2 * M_PI * a * scale)));
+        for (int k = 0; k < n; ++k) {
+            const double t = 2 * M_PI * k / n;
+            const double ex = scale * a * std::cos(t), ey = scale * b * std::sin(t);
+            const double x = c * ex - s * ey, y = s * ex + c * ey;
+            const double mx = b * std::cos(t), my = a * std::sin(t);  // normal in the ellipse frame
+            const double norm = std::hypot(mx, my);
+            const int ix = static_cast<int>(std::lround(x)), iy = static_cast<int>(std::lround(y));
+            if (!seen.insert({ix, iy}).second) continue;
+            dx_.push_back(ix);
+            dy_.push_back(iy);
+            nx_.push_back(static_cast<float>(sign * (c * mx - s * my) / norm));
+            ny_.push_back(static_cast<float>(sign * (s * mx + c * my) / norm));
+        }
+    };
+    add_ring(1.0, 1.0);
+    add_ring(geometry::kPaperRadius, -1.0);
+    reach_ = static_cast<int>(std::ceil(a * geometry::kPaperRadius)) + 2;
     // The full edge strength, at the detection (best of the integer positions around it).
     ConvMatch m;
     reference_ = 1.0;

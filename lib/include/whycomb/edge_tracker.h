@@ -1,11 +1,12 @@
-// An occlusion-robust variant of the convolution tracker: the marker's outer edge as a ring of
-// outward normals, correlated with the image gradient.
+// An occlusion-robust variant of the convolution tracker: the marker's edges as rings of
+// normals, correlated with the image gradient.
 //
 // A worker bee over the marker hides most of its disc, and any intensity kernel then matches the
 // bee as much as the marker. But the part of the black-to-white outer edge that stays visible
 // still points away from the true centre: S(c) = sum over the ring points q of
 // max(0, grad I(c + q) . n(q)) is high only where the visible arc sits on the ring, and a bee
-// (dark on dark) adds nothing. The kernel is rotation invariant like the paper's (Sec. III-A),
+// (dark on dark) adds nothing. A second ring, the white sticker's rim with inward normals, tells
+// the marker's edge from a dark bee head's. The kernel is rotation invariant like the paper's (Sec. III-A),
 // drawn through the last detection's ellipse, and the score is S over its value on that
 // detection: the fraction of the edge that is still seen.
 #pragma once
