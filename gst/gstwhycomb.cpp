@@ -122,6 +122,8 @@ enum {
     PROP_SEARCH_WINDOW,
     PROP_LOST_AFTER,
     PROP_MIN_CORRELATION,
+    PROP_MAX_SPEED,
+    PROP_MAX_RADIUS,
     PROP_THRESHOLD_ATTEMPTS,
     PROP_OVERLAY,
     PROP_OVERLAY_TRAIL,
@@ -222,6 +224,12 @@ void gst_whycomb_set_property(GObject* object, guint prop_id, const GValue* valu
             case PROP_MIN_CORRELATION:
                 p.min_correlation = g_value_get_double(value);
                 break;
+            case PROP_MAX_SPEED:
+                p.max_speed = g_value_get_double(value);
+                break;
+            case PROP_MAX_RADIUS:
+                p.detector.max_radius = g_value_get_double(value);
+                break;
             case PROP_THRESHOLD_ATTEMPTS:
                 p.detector.threshold_attempts = g_value_get_int(value);
                 break;
@@ -297,6 +305,12 @@ void gst_whycomb_get_property(GObject* object, guint prop_id, GValue* value, GPa
             break;
         case PROP_MIN_CORRELATION:
             g_value_set_double(value, p.min_correlation);
+            break;
+        case PROP_MAX_SPEED:
+            g_value_set_double(value, p.max_speed);
+            break;
+        case PROP_MAX_RADIUS:
+            g_value_set_double(value, p.detector.max_radius);
             break;
         case PROP_THRESHOLD_ATTEMPTS:
             g_value_set_int(value, p.detector.threshold_attempts);
@@ -698,10 +712,28 @@ void install_properties(GObjectClass* gobject_class) {
     g_object_class_install_property(
         gobject_class, PROP_MIN_CORRELATION,
         g_param_spec_double(
-            "min-correlation", "Minimum correlation",
-            "Zero-mean normalised correlation below which the convolution tracker does not accept "
-            "a match (0..1). Higher declares lost sooner under occlusion; lower drifts onto the comb",
+            "min-correlation", "Minimum match score",
+            "Lowest match score for the tracker kernel to hold a marker (0..1). For method=whycomb "
+            "it is the fraction of the marker's outer edge and sticker rim still seen; for "
+            "method=convolution the correlation coefficient, which the paper's baseline never "
+            "rejects. Higher declares lost sooner under occlusion; lower drifts onto the comb",
             0, 1, d.min_correlation, kLive));
+    g_object_class_install_property(
+        gobject_class, PROP_MAX_SPEED,
+        g_param_spec_double(
+            "max-speed", "Maximum speed",
+            "Fastest plausible motion of a hidden marker, in marker radii per frame. Bounds the "
+            "tracker's window and where a lost marker may be re-acquired, so look-alikes elsewhere "
+            "on the comb are not taken for it. 0 = anywhere at once",
+            0, 100, d.max_speed, kLive));
+    g_object_class_install_property(
+        gobject_class, PROP_MAX_RADIUS,
+        g_param_spec_double(
+            "max-radius", "Maximum radius",
+            "Largest marker radius considered, in px; 0 = no limit. In a hive, about 1.5 times the "
+            "marker's radius rejects comb cells (twice the marker) before any other test and "
+            "bounds the work spent on large dark regions",
+            0, kMaxRadiusPx, d.detector.max_radius, kLive));
     g_object_class_install_property(
         gobject_class, PROP_THRESHOLD_ATTEMPTS,
         g_param_spec_int(
