@@ -54,7 +54,7 @@ struct Slot {
     MarkerResult r;           // last result
     double vx = 0, vy = 0;    // velocity, px per frame
     int threshold = -1;
-    double contrast = 0;      // of the last detection: the printed marker's, under this light
+    double quality = 0;       // how clearly the marker itself reads (quality()), slowly decaying max
     ConvTracker conv;         // the paper's intensity kernel (the convolution baseline)
     EdgeRingTracker edge;     // the occlusion-robust edge kernel (the fusion)
     int lost_frames = 0;      // consecutive lost frames: how long since it was last seen
@@ -118,15 +118,17 @@ struct Tracker::Impl {
     static double quality(const Detection& d) { return d.contrast * (0.5 + 0.5 * d.id_confidence); }
 
     // Whether a detection can be the marker a slot follows: the same ID when both are read, a
-    // similar size and a print contrast not far below the marker's own.
-    bool same_marker(const Slot& s, const Detection& d) const {
+    // similar size, and a reading quality not far below the marker's own (`min_quality` of it).
+    bool same_marker(const Slot& s, const Detection& d, double min_quality) const {
         if (s.r.id != 0 && d.id != 0 && d.id != s.r.id) return false;
         if (s.r.a > 0 && std::abs(d.outer.a / s.r.a - 1.0) > kSizeTolerance) return false;
-        if (s.contrast > 0 && d.contrast < kContrastFloor * s.contrast) return false;
+        if (s.quality > 0 && quality(d) < min_quality * s.quality) return false;
         return true;
     }
-    static constexpr double kSizeTolerance = 0.35;  // marker radius may change by tilt and zoom
-    static constexpr double kContrastFloor = 0.6;   // fog lowers contrast only slowly
+    static constexpr double kSizeTolerance = 0.3;   // marker radius may change by tilt and zoom
+    static constexpr double kNearQuality = 0.5;     // partial occlusion halves a reading at most
+    static constexpr double kFarQuality = 0.75;     // a re-acquisition elsewhere must read well
+    static constexpr double kQualityDecay = 0.98;   // per detection: fog comes and goes slowly
 
     void accept_detection(Slot& s, int slot_index, const Detection& d, const ImageView& img) {
         const bool had_position = s.active && s.r.state != TrackState::Lost;
@@ -145,9 +147,9 @@ struct Tracker::Impl {
         if (p.detector.family == MarkerFamily::WhyCon || !p.detector.decode_id) s.r.confidence = 1.0;
         s.r.frames_since_detection = 0;
         s.threshold = d.threshold;
-        // The print's contrast under the current light: fog changes it slowly, partial
+        // How the marker reads under the current light: fog changes it slowly, partial
         // occlusion lowers single readings, so keep a slowly decaying maximum.
-        s.contrast = std::max(d.contrast, 0.9 * s.contrast);
+        s.quality = std::max(quality(d), kQualityDecay * s.quality);
         s.lost_frames = 0;
         update_velocity(s, had_position, px, py);
         // Each accepted detection re-initialises the convolution kernel (paper Fig. 7); the
@@ -234,9 +236,12 @@ struct Tracker::Impl {
                 gate = p.max_speed > 0 ? gate + p.max_speed * r * s.lost_frames : 1e300;
             int best = -1;
             double best_d = 1e300;
+            const double near = (p.search_window + 1.0) * r;
             for (std::size_t k = 0; k < dets.size(); ++k) {
-                if (used[k] || !id_acceptable(dets[k].id) || !same_marker(s, dets[k])) continue;
+                if (used[k] || !id_acceptable(dets[k].id)) continue;
                 const double d = std::hypot(dets[k].x - px, dets[k].y - py);
+                // Far from where the marker was, a look-alike is likelier: demand a closer match.
+                if (!same_marker(s, dets[k], d > near ? kFarQuality : kNearQuality)) continue;
                 const bool ok = d <= gate || p.method == Method::WhyCode;
                 if (ok && d < best_d) { best_d = d; best = static_cast<int>(k); }
             }
@@ -283,19 +288,24 @@ struct Tracker::Impl {
         predict(s, px, py);
         const double r = std::max(s.conv.shape().a, 2.0);
         // The marker cannot have moved further than its plausible speed allows since it was
-        // last seen; the window is no larger, so the kernel cannot jump to a look-alike.
+        // last seen; the window is no larger, so the kernel cannot jump to a look-alike. A lost
+        // marker is taken back by the kernel only close to where it vanished and on clear
+        // evidence; further away only the detector, which reads its code, re-acquires it.
+        const bool lost = s.r.state == TrackState::Lost;
         double half = p.search_window * r;
-        if (fusion && p.max_speed > 0) half = std::min(half, p.max_speed * r * (1 + s.lost_frames) + 2.0);
+        double needed = p.min_correlation;
+        if (fusion && p.max_speed > 0) half = std::min(half, p.max_speed * r * (1 + (lost ? 0 : s.lost_frames)) + 2.0);
+        if (fusion && lost) needed = std::min(1.0, p.min_correlation + kReacquireMargin);
         ConvMatch m = fusion && s.edge.initialised() ? s.edge.match(img, px, py, half)
                                                      : s.conv.match(img, px, py, half);
-        if (fusion && s.r.state == TrackState::Lost && !(m.valid && m.score >= p.min_correlation) &&
-            s.edge.initialised()) {
-            // A hidden marker may have walked on: look further, but take only clear evidence.
-            const double far =
-                std::min(half + p.max_speed * r * s.lost_frames, kReacquireWindow * p.search_window * r);
+        if (m.valid && fusion && m.score < needed) m.valid = false;
+        if (fusion && lost && !m.valid && p.max_speed > 0 && s.edge.initialised()) {
+            // It may have walked on while hidden: look where it could be now, and take only a
+            // clearly visible marker (most of its edge and rim seen).
+            const double far = std::min(p.max_speed * r * (1 + s.lost_frames) + 2.0, kFarWindowRadii * r);
             if (far > half) {
                 m = s.edge.match(img, px, py, far);
-                if (m.valid && m.score < p.min_correlation + kReacquireMargin) m.valid = false;
+                if (m.valid && m.score < kFarScore) m.valid = false;
             }
         }
         if (!m.valid || (fusion && m.score < p.min_correlation)) {
@@ -311,8 +321,9 @@ struct Tracker::Impl {
         update_velocity(s, had_position, px0, py0);
     }
 
-    static constexpr double kReacquireWindow = 3.0;   // at most this many search windows
     static constexpr double kReacquireMargin = 0.2;   // extra edge score to resume from lost
+    static constexpr double kFarWindowRadii = 8.0;    // widest kernel search for a lost marker
+    static constexpr double kFarScore = 0.65;         // edge score to re-acquire it far away
 };
 
 Tracker::Tracker(const TrackerParams& params) : impl_(std::make_unique<Impl>(params)) {}

@@ -45,7 +45,7 @@ struct TrackerParams {
     // fraction of the marker's outer edge still seen (edge_tracker.h); for the convolution
     // baseline the correlation coefficient (conv_tracker.h), which the baseline never rejects.
     // Higher declares `lost` sooner under occlusion; lower drifts onto the comb.
-    double min_correlation = 0.3;
+    double min_correlation = 0.2;
     // Frames a marker may stay `tracked` without any detection before it is declared `lost`.
     // Bounds the drift of a fully hidden marker.
     int lost_after = 300;

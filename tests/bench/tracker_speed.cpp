@@ -1,0 +1,93 @@
+// Per-frame cost of the tracking stages on a synthetic comb frame with one 22-px marker:
+// the convolution kernels (ours, and OpenCV's FFT-backed matchTemplate on the same window for
+// comparison), the detector's local search from the last position, and a full-frame search.
+// Usage: tracker_speed [width height]   (prints a markdown table; docs/evaluation.md)
+#include "whycomb/circle_detector.h"
+#include "whycomb/conv_tracker.h"
+#include "whycomb/edge_tracker.h"
+#include "whycomb/marker_renderer.h"
+#include "whycomb/necklace.h"
+#include "whycomb/synth_comb.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+
+using namespace whycomb;
+
+namespace {
+
+double time_ms(const std::function<void()>& f, int reps) {
+    f();  // warm up
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < reps; ++i) f();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / reps;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const int w = argc > 2 ? std::atoi(argv[1]) : 1600, h = argc > 2 ? std::atoi(argv[2]) : 1200;
+    synth::CombParams cp;
+    synth::Comb comb = synth::render_comb(w, h, cp);
+    MarkerPose pose;
+    pose.x = w * 0.4 + 0.3;
+    pose.y = h * 0.55 - 0.2;
+    pose.radius = 11;
+    MarkerLook look;
+    draw_marker(comb.canvas, pose, look, 3);
+    gaussian_blur(comb.canvas, 0.9);
+    std::mt19937 rng(1);
+    add_noise(comb.canvas, 3, rng);
+    const Image8 img = to_image8(comb.canvas);
+    const ImageView view(img.view());
+
+    DetectorParams dp;
+    dp.max_radius = 16;  // a hive set-up: the marker's size is known
+    CircleDetector det(dp);
+    const auto found = det.detect(view);
+    if (found.empty()) {
+        std::fprintf(stderr, "the marker was not found\n");
+        return 1;
+    }
+    const Detection d = found.front();
+    ConvTracker conv;
+    conv.init(d.outer, MarkerFamily::WhyCode);
+    EdgeRingTracker edge;
+    Ellipse at = d.outer;
+    at.x = d.x;
+    at.y = d.y;
+    edge.init(at, view);
+    const double half = 2.0 * d.outer.a;  // the default search window: 2 radii
+
+    // OpenCV's normalised cross-correlation on the same window, with a square template of the
+    // same kernel (it cannot leave the comb around the sticker out, so it is not equivalent).
+    const int reach = static_cast<int>(std::ceil(d.outer.a * 1.14));
+    cv::Mat frame(h, w, CV_8UC1, const_cast<std::uint8_t*>(img.pixels.data()));
+    const int cx = static_cast<int>(d.x), cy = static_cast<int>(d.y);
+    const cv::Mat templ = frame(cv::Rect(cx - reach, cy - reach, 2 * reach + 1, 2 * reach + 1)).clone();
+    const int hw = static_cast<int>(half);
+    const cv::Rect search(cx - hw - reach, cy - hw - reach, 2 * (hw + reach) + 1, 2 * (hw + reach) + 1);
+    cv::Mat result;
+
+    const SearchHint hint{d.x + 1.5, d.y - 1.0, d.radius(), d.threshold};
+    std::vector<Detection> out;
+    std::printf("| stage (%dx%d, 22 px marker) | ms per frame | pixels compared |\n|---|---|---|\n", w, h);
+    std::printf("| intensity kernel, ZNCC, 2-px grid + climb + parabola (ours) | %.3f | |\n",
+                time_ms([&] { conv.match(view, d.x + 1, d.y - 1, half); }, 200));
+    std::printf("| cv::matchTemplate TM_CCOEFF_NORMED, same window | %.3f | |\n",
+                time_ms([&] { cv::matchTemplate(frame(search), templ, result, cv::TM_CCOEFF_NORMED); }, 200));
+    std::printf("| edge-ring kernel, every position of the window (ours, the fusion's) | %.3f | |\n",
+                time_ms([&] { edge.match(view, d.x + 1, d.y - 1, half); }, 200));
+    const double near_ms = time_ms([&] { det.detect(view, {hint}, out, false); }, 200);
+    std::printf("| detector from the last position | %.3f | %lld |\n", near_ms,
+                static_cast<long long>(det.stats().pixels_classified));
+    det.set_params(dp);
+    const double full_ms = time_ms([&] { det.detect(view, {}, out, true); }, 5);
+    std::printf("| detector, full frame, marker present | %.2f | %lld |\n", full_ms,
+                static_cast<long long>(det.stats().pixels_classified));
+    return 0;
+}
