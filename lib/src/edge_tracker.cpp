@@ -50,20 +50,6 @@ void EdgeRingTracker::init(const Ellipse& marker, const ImageView& image) {
 }
 
 template <class Pixel>
-double EdgeRingTracker::score_at(const ImageViewT<Pixel>& img, int x, int y) const {
-    double sum = 0;
-    for (std::size_t k = 0; k < dx_.size(); ++k) {
-        const int px = x + dx_[k], py = y + dy_[k];
-        const Pixel* row = img.row(py);
-        const double gx = 0.5 * (double(row[px + 1]) - double(row[px - 1]));
-        const double gy = 0.5 * (double(img.row(py + 1)[px]) - double(img.row(py - 1)[px]));
-        const double g = gx * nx_[k] + gy * ny_[k];
-        if (g > 0) sum += g;
-    }
-    return sum / static_cast<double>(dx_.size());
-}
-
-template <class Pixel>
 ConvMatch EdgeRingTracker::match_impl(const ImageViewT<Pixel>& img, double px, double py, double half) const {
     ConvMatch best;
     const int x0 = std::max(reach_, static_cast<int>(std::floor(px - half)));
@@ -71,13 +57,59 @@ ConvMatch EdgeRingTracker::match_impl(const ImageViewT<Pixel>& img, double px, d
     const int y0 = std::max(reach_, static_cast<int>(std::floor(py - half)));
     const int y1 = std::min(img.height - 1 - reach_, static_cast<int>(std::ceil(py + half)));
     if (x0 > x1 || y0 > y1) return best;
+
+    // The gradient of the region the ring can reach (the window, the ring, one more pixel for
+    // the peak's neighbours), once: every window position then reads it reach^2 times.
+    const int rx0 = x0 - reach_ + 1, ry0 = y0 - reach_ + 1;
+    const int rw = (x1 - x0) + 2 * reach_ - 1, rh = (y1 - y0) + 2 * reach_ - 1;
+    gx_.resize(static_cast<std::size_t>(rw) * rh);
+    gy_.resize(gx_.size());
+    for (int y = 0; y < rh; ++y) {
+        const int iy = ry0 + y;
+        const Pixel* row = img.row(iy);
+        const Pixel* up = img.row(iy - 1);
+        const Pixel* down = img.row(iy + 1);
+        float* gxr = gx_.data() + static_cast<std::size_t>(y) * rw;
+        float* gyr = gy_.data() + static_cast<std::size_t>(y) * rw;
+        for (int x = 0; x < rw; ++x) {
+            const int ix = rx0 + x;
+            gxr[x] = 0.5f * (float(row[ix + 1]) - float(row[ix - 1]));
+            gyr[x] = 0.5f * (float(down[ix]) - float(up[ix]));
+        }
+    }
+    offsets_.resize(dx_.size());
+    for (std::size_t k = 0; k < dx_.size(); ++k) offsets_[k] = dy_[k] * rw + dx_[k];
+    const float inv_n = 1.0f / static_cast<float>(dx_.size());
+    auto score = [&](int x, int y) {
+        const std::ptrdiff_t base = static_cast<std::ptrdiff_t>(y - ry0) * rw + (x - rx0);
+        float sum = 0;
+        for (std::size_t k = 0; k < offsets_.size(); ++k) {
+            const std::ptrdiff_t i = base + offsets_[k];
+            const float g = gx_[static_cast<std::size_t>(i)] * nx_[k] + gy_[static_cast<std::size_t>(i)] * ny_[k];
+            sum += g > 0 ? g : 0;
+        }
+        return double(sum * inv_n);
+    };
+
+    // A 2-px grid first (a blurred edge ring responds over about 3 px), then a climb to the
+    // best pixel around it.
     double top = -1;
     int bx = x0, by = y0;
-    for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-            const double s = score_at(img, x, y);
-            if (s > top) { top = s; bx = x; by = y; }
+    for (int y = y0; y <= y1; y += 2)
+        for (int x = x0; x <= x1; x += 2) {
+            const double sc = score(x, y);
+            if (sc > top) { top = sc; bx = x; by = y; }
         }
+    for (int iter = 0; iter < 8; ++iter) {
+        const int cx = bx, cy = by;
+        for (int y = std::max(y0, cy - 1); y <= std::min(y1, cy + 1); ++y)
+            for (int x = std::max(x0, cx - 1); x <= std::min(x1, cx + 1); ++x) {
+                if (x == cx && y == cy) continue;
+                const double sc = score(x, y);
+                if (sc > top) { top = sc; bx = x; by = y; }
+            }
+        if (bx == cx && by == cy) break;
+    }
     best.valid = true;
     best.x = bx;
     best.y = by;
@@ -87,10 +119,8 @@ ConvMatch EdgeRingTracker::match_impl(const ImageViewT<Pixel>& img, double px, d
         const double den = l - 2 * c + r;
         return den < 0 ? std::clamp(0.5 * (l - r) / den, -0.5, 0.5) : 0.0;
     };
-    if (bx > reach_ && bx < img.width - 1 - reach_)
-        best.x += vertex(score_at(img, bx - 1, by), top, score_at(img, bx + 1, by));
-    if (by > reach_ && by < img.height - 1 - reach_)
-        best.y += vertex(score_at(img, bx, by - 1), top, score_at(img, bx, by + 1));
+    best.x += vertex(score(bx - 1, by), top, score(bx + 1, by));
+    best.y += vertex(score(bx, by - 1), top, score(bx, by + 1));
     return best;
 }
 

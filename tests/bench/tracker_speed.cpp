@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
                 time_ms([&] { conv.match(view, d.x + 1, d.y - 1, half); }, 200));
     std::printf("| cv::matchTemplate TM_CCOEFF_NORMED, same window | %.3f | |\n",
                 time_ms([&] { cv::matchTemplate(frame(search), templ, result, cv::TM_CCOEFF_NORMED); }, 200));
-    std::printf("| edge-ring kernel, every position of the window (ours, the fusion's) | %.3f | |\n",
+    std::printf("| edge-ring kernel, 2-px grid + climb + parabola (ours, the fusion's) | %.3f | |\n",
                 time_ms([&] { edge.match(view, d.x + 1, d.y - 1, half); }, 200));
     const double near_ms = time_ms([&] { det.detect(view, {hint}, out, false); }, 200);
     std::printf("| detector from the last position | %.3f | %lld |\n", near_ms,

@@ -33,8 +33,6 @@ public:
 
 private:
     template <class Pixel>
-    double score_at(const ImageViewT<Pixel>& img, int x, int y) const;
-    template <class Pixel>
     ConvMatch match_impl(const ImageViewT<Pixel>& img, double px, double py, double half) const;
 
     Ellipse shape_;
@@ -42,6 +40,9 @@ private:
     std::vector<int> dx_, dy_;
     std::vector<float> nx_, ny_;
     double reference_ = 0;
+    // Scratch of match(), kept so that tracking allocates nothing per frame.
+    mutable std::vector<float> gx_, gy_;
+    mutable std::vector<std::ptrdiff_t> offsets_;
 };
 
 }  // namespace whycomb
