@@ -1,5 +1,6 @@
 // The filter rejection rate of Sec. IV-F: of the candidates that passed the detector's geometric
-// tests, the fraction the inner-segment filter and the radius check removed.
+// tests, the fraction the false-positive filters removed: the paper's inner-segment filter and
+// radius check, then our radial-structure and code checks (docs/method.md).
 //
 // The paper measured it on frames with known false positives only ("the inner ellipse filter
 // removed 81.2 % of the false detections, and a subsequent size check improved the rejection rate
@@ -19,15 +20,18 @@ struct FilterTally {
     std::int64_t accepted = 0;               // candidates accepted as markers
     std::int64_t rejected_inner_filter = 0;  // removed by the inner-segment filter
     std::int64_t rejected_radius = 0;        // removed by the radius (size) check
+    std::int64_t rejected_structure = 0;     // removed by the radial structure / edge roundness check
+    std::int64_t rejected_code = 0;          // removed by the code checks
     std::int64_t frames_with_accepted = 0;   // runs that accepted at least one candidate
 
     // Adds the counters of one detector run (one frame).
     void add(const DetectorStats& stats);
 };
 
-// (rejected_inner_filter + rejected_radius) / (rejected_inner_filter + rejected_radius + accepted);
-// NaN when nothing reached the filters.
+// All filters: rejected / (rejected + accepted); NaN when nothing reached the filters.
 double filter_rejection_rate(const FilterTally& t);
+// The paper's two stages: (inner filter + radius) / (same denominator).
+double paper_filter_rejection_rate(const FilterTally& t);
 // The first stage alone: rejected_inner_filter / (same denominator).
 double inner_filter_rejection_rate(const FilterTally& t);
 

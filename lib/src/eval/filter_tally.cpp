@@ -9,13 +9,16 @@ void FilterTally::add(const DetectorStats& stats) {
     accepted += stats.accepted;
     rejected_inner_filter += stats.rejected_inner_filter;
     rejected_radius += stats.rejected_radius;
+    rejected_structure += stats.rejected_profile;
+    rejected_code += stats.rejected_code;
     if (stats.accepted > 0) ++frames_with_accepted;
 }
 
 namespace {
 
 double share(std::int64_t part, const FilterTally& t) {
-    const std::int64_t reached = t.rejected_inner_filter + t.rejected_radius + t.accepted;
+    const std::int64_t reached =
+        t.rejected_inner_filter + t.rejected_radius + t.rejected_structure + t.rejected_code + t.accepted;
     return reached == 0 ? std::numeric_limits<double>::quiet_NaN()
                         : static_cast<double>(part) / static_cast<double>(reached);
 }
@@ -23,6 +26,9 @@ double share(std::int64_t part, const FilterTally& t) {
 }  // namespace
 
 double filter_rejection_rate(const FilterTally& t) {
+    return share(t.rejected_inner_filter + t.rejected_radius + t.rejected_structure + t.rejected_code, t);
+}
+double paper_filter_rejection_rate(const FilterTally& t) {
     return share(t.rejected_inner_filter + t.rejected_radius, t);
 }
 double inner_filter_rejection_rate(const FilterTally& t) {

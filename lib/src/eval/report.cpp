@@ -140,28 +140,29 @@ void write_wilcoxon(std::ostream& out, const EvalResults& r) {
 void write_filter(std::ostream& out, const EvalResults& r) {
     out << "## Filter rejection (Sec. IV-F)\n\n"
         << "Of the candidates that passed the geometric tests, the share removed by the inner-segment filter "
-           "and by the radius check. The paper measured it on frames with false positives only (inner filter "
+           "and the radius check (the paper's filters), and by all our filters (with the radial-structure "
+           "and code checks of docs/method.md). The paper measured it on frames with false positives only (inner filter "
         << percent(kPublishedInnerFilterRejection) << ", with the size check "
         << percent(kPublishedFilterRejection)
         << "); the marker-free frames are our closest equivalent, where every accepted candidate is "
            "false.\n\n"
-        << "| Method | reached filters | inner filter | inner + radius | paper | inner + radius, marker-free "
-           "frames "
-           "| false detections passed (marker-free frames) |\n"
-        << "|---|---:|---:|---:|---:|---:|---:|\n";
+        << "| Method | reached filters | inner filter | inner + radius | all filters | paper | all filters, "
+           "marker-free frames | false detections passed (marker-free frames) |\n"
+        << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     bool any = false;
     for (const MethodRun& m : r.methods) {
         if (!m.filter_counted) continue;
         any = true;
         const FilterTally& f = m.filter_all;
-        out << "| " << m.name << " | " << (f.accepted + f.rejected_inner_filter + f.rejected_radius) << " | "
-            << percent(inner_filter_rejection_rate(f)) << " | " << percent(filter_rejection_rate(f)) << " | "
-            << percent(kPublishedFilterRejection) << " | "
+        out << "| " << m.name << " | "
+            << (f.accepted + f.rejected_inner_filter + f.rejected_radius + f.rejected_structure + f.rejected_code)
+            << " | " << percent(inner_filter_rejection_rate(f)) << " | " << percent(paper_filter_rejection_rate(f))
+            << " | " << percent(filter_rejection_rate(f)) << " | " << percent(kPublishedFilterRejection) << " | "
             << percent(filter_rejection_rate(m.filter_marker_free)) << " | " << m.filter_marker_free.accepted
             << " in " << m.filter_marker_free.frames_with_accepted << " of " << m.filter_marker_free.frames
             << " frames |\n";
     }
-    if (!any) out << "| (no method runs the detector on every frame) | | | | | | |\n";
+    if (!any) out << "| (no method runs the detector on every frame) | | | | | | | |\n";
     out << "\nThe convolution baseline stops running the detector after its first detection, so it has no "
            "per-frame detector counts.\n\n";
 }

@@ -25,7 +25,25 @@ TEST(EvalFilter, RejectionRateAccumulatesOverTheSequence) {
     EXPECT_EQ(t.frames, 2);
     EXPECT_EQ(t.frames_with_accepted, 1);
     EXPECT_DOUBLE_EQ(filter_rejection_rate(t), 0.9);
+    EXPECT_DOUBLE_EQ(paper_filter_rejection_rate(t), 0.9);
     EXPECT_DOUBLE_EQ(inner_filter_rejection_rate(t), 0.7);
+}
+
+// Our further filters count as rejections too: run 1 of the test above plus 2 candidates removed
+// by the structure check and 4 by the code checks: reached 5 + 6 = 11, all filters removed
+// 3+1+2+4 = 10 of 11, the paper's two stages 4 of 11, the inner filter alone 3 of 11.
+TEST(EvalFilter, StructureAndCodeChecksAreFiltersToo) {
+    DetectorStats a;
+    a.accepted = 1;
+    a.rejected_inner_filter = 3;
+    a.rejected_radius = 1;
+    a.rejected_profile = 2;
+    a.rejected_code = 4;
+    FilterTally t;
+    t.add(a);
+    EXPECT_DOUBLE_EQ(filter_rejection_rate(t), 10.0 / 11.0);
+    EXPECT_DOUBLE_EQ(paper_filter_rejection_rate(t), 4.0 / 11.0);
+    EXPECT_DOUBLE_EQ(inner_filter_rejection_rate(t), 3.0 / 11.0);
 }
 
 TEST(EvalFilter, UndefinedWhenNothingReachedTheFilters) {
