@@ -43,6 +43,7 @@ std::string validate(const TrackerParams& p) {
     if (!(p.min_correlation >= 0 && p.min_correlation <= 1)) return "min_correlation must be 0..1";
     if (p.lost_after < 0) return "lost_after must be >= 0";
     if (!(p.max_speed >= 0)) return "max_speed must be >= 0";
+    if (p.rescan_interval < 0) return "rescan_interval must be >= 0";
     return {};
 }
 
@@ -91,7 +92,7 @@ struct Tracker::Impl {
         return d;
     }
 
-    static constexpr int kSpareCandidates = 3;
+    static constexpr int kSpareCandidates = 8;
 
     void reset() {
         for (Slot& s : slots) s = Slot{};
@@ -129,6 +130,7 @@ struct Tracker::Impl {
     static constexpr double kNearQuality = 0.5;     // partial occlusion halves a reading at most
     static constexpr double kFarQuality = 0.75;     // a re-acquisition elsewhere must read well
     static constexpr double kQualityDecay = 0.98;   // per detection: fog comes and goes slowly
+    static constexpr double kReplaceQuality = 1.6;  // a far better reading replaces a followed one
 
     void accept_detection(Slot& s, int slot_index, const Detection& d, const ImageView& img) {
         const bool had_position = s.active && s.r.state != TrackState::Lost;
@@ -213,8 +215,10 @@ struct Tracker::Impl {
         const bool use_detector = p.method != Method::Convolution || !all_active;
         if (use_detector && !img.empty()) {
             // While every followed marker is held, a local search suffices; the whole frame is
-            // scanned when one is missing or lost.
-            const bool need_full = !all_active || !any_tracked_well ||
+            // scanned when one is missing or lost, and every rescan_interval frames in case a
+            // slot follows a look-alike while the marker is elsewhere.
+            const bool rescan = p.rescan_interval > 0 && result.frame % static_cast<std::uint64_t>(p.rescan_interval) == 0;
+            const bool need_full = !all_active || !any_tracked_well || rescan ||
                                    std::any_of(slots.begin(), slots.end(), [](const Slot& s) {
                                        return s.active && s.r.state == TrackState::Lost;
                                    });
@@ -266,6 +270,19 @@ struct Tracker::Impl {
             used[static_cast<std::size_t>(best)] = 1;
             slots[si].r = MarkerResult{};
             accept_detection(slots[si], static_cast<int>(si), dets[static_cast<std::size_t>(best)], img);
+        }
+        // A slot that started on a look-alike (the marker hidden in the first frames) must not
+        // keep it: a detection that reads far better than what a slot follows takes the slot.
+        for (std::size_t k = 0; k < dets.size(); ++k) {
+            if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
+            Slot* weakest = nullptr;
+            for (Slot& s : slots)
+                if (s.active && (!weakest || s.quality < weakest->quality)) weakest = &s;
+            if (!weakest || !(quality(dets[k]) > kReplaceQuality * weakest->quality)) continue;
+            used[k] = 1;
+            const int index = weakest->r.slot;
+            *weakest = Slot{};
+            accept_detection(*weakest, index, dets[k], img);
         }
         for (const Slot& s : slots)
             if (s.active) result.markers.push_back(s.r);

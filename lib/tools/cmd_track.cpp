@@ -31,10 +31,12 @@ void usage(std::FILE* f) {
                  "  --min-correlation C   lowest match score of the tracker kernel, 0..1 (default %.2f)\n"
                  "  --lost-after N        frames tracked without a detection before `lost` (default %d)\n"
                  "  --max-speed V         fastest motion of a hidden marker, radii per frame (default %.2f)\n"
+                 "  --rescan-interval N   full-frame search every N frames while tracking (default %d, 0 = never)\n"
                  "  --quiet               no progress bar\n\n"
                  "detector options:\n%s",
                  track_csv_header(), TrackerParams{}.search_window, TrackerParams{}.min_correlation,
-                 TrackerParams{}.lost_after, TrackerParams{}.max_speed, detector_option_help().c_str());
+                 TrackerParams{}.lost_after, TrackerParams{}.max_speed, TrackerParams{}.rescan_interval,
+                 detector_option_help().c_str());
 }
 
 }  // namespace

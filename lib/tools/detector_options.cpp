@@ -18,7 +18,7 @@ std::string detector_option_help() {
            "  --max-radius PX       largest marker radius considered, px (default: no limit)\n"
            "  --inner-range-min D   inner-segment filter, lower bound of d (default per family)\n"
            "  --inner-range-max D   inner-segment filter, upper bound of d (default per family)\n"
-           "  --threshold-attempts N  thresholds tried per image when nothing is found (default 4)\n"
+           "  --threshold-attempts N  thresholds tried per image when nothing is found (default 6)\n"
            "  --no-filter           disable the inner-segment filter\n";
 }
 
@@ -42,7 +42,7 @@ DetectorParams detector_params_from(const Args& a) {
 
 std::set<std::string> tracker_option_names() {
     auto names = detector_option_names();
-    for (const char* n : {"method", "target-id", "markers", "search-window", "min-correlation", "lost-after", "max-speed"})
+    for (const char* n : {"method", "target-id", "markers", "search-window", "min-correlation", "lost-after", "max-speed", "rescan-interval"})
         names.insert(n);
     return names;
 }
@@ -59,6 +59,7 @@ TrackerParams tracker_params_from(const Args& args) {
     p.min_correlation = args.num("min-correlation", p.min_correlation);
     p.lost_after = static_cast<int>(args.integer("lost-after", p.lost_after));
     p.max_speed = args.num("max-speed", p.max_speed);
+    p.rescan_interval = static_cast<int>(args.integer("rescan-interval", p.rescan_interval));
     const std::string err = validate(p);
     if (!err.empty()) throw std::invalid_argument(err);
     return p;

@@ -83,7 +83,7 @@ struct DetectorParams {
     // Thresholds tried in one frame before giving up (the adaptive sweep of the reference tries
     // one per frame). More recovers faster from lighting changes; each try of a full-frame
     // search costs one pass over the image.
-    int threshold_attempts = 4;
+    int threshold_attempts = 6;
     // A tracked marker is first searched in a window of this many outer radii around its last
     // position before the whole frame is scanned.
     double local_window_radii = 3.0;

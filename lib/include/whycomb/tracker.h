@@ -53,6 +53,10 @@ struct TrackerParams {
     // re-acquired only within the window grown by this much per frame since it was last seen,
     // so look-alikes elsewhere on the comb are not taken for it. 0 = anywhere at once.
     double max_speed = 0.5;
+    // A full-frame search every this many frames even while every marker is held, so a track
+    // that started on a look-alike gives way to a marker that reads far better. 0 = never
+    // (tracking then costs only local searches; a full search costs one pass over the frame).
+    int rescan_interval = 25;
 };
 // Empty when valid, else what is wrong.
 std::string validate(const TrackerParams& params);
