@@ -77,6 +77,11 @@ struct DetectorParams {
     // cell shade the annulus half and half but fail it on some radius.
     double min_code_purity = 0.25;
     double code_purity_px = 6.5;
+    // A code both impure and ambiguous (purity below weak_code_purity and confidence below
+    // weak_code_confidence) is rejected even where the size-dependent limits above allow each:
+    // small dark debris with an off-centre bright speck reads like that, small markers rarely.
+    double weak_code_purity = 0.5;
+    double weak_code_confidence = 0.7;
     // Replace the binary centroid by an edge-weighted sub-pixel centre. Costs O(marker area).
     bool subpixel_refine = true;
 
