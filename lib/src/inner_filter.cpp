@@ -27,7 +27,7 @@ double inner_segment_d(const std::vector<Run>& runs, const Segment& inner, const
 InnerRange default_inner_range(MarkerFamily family) {
     // Chosen from the spread measured by `whycomb filter-study` (docs/method.md).
     if (family == MarkerFamily::WhyCon) return {0.10, 0.30};
-    return {0.15, 0.65};
+    return {0.12, 0.80};
 }
 
 InnerRange effective_inner_range(const DetectorParams& p) {
