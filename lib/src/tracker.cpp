@@ -130,7 +130,8 @@ struct Tracker::Impl {
     static constexpr double kNearQuality = 0.5;     // partial occlusion halves a reading at most
     static constexpr double kFarQuality = 0.75;     // a re-acquisition elsewhere must read well
     static constexpr double kQualityDecay = 0.98;   // per detection: fog comes and goes slowly
-    static constexpr double kReplaceQuality = 1.6;  // a far better reading replaces a followed one
+    static constexpr double kReplaceQuality = 2.0;  // a far better reading replaces a followed one
+    static constexpr int kTeleportFrames = 1;       // frames without a detection before a jump
 
     void accept_detection(Slot& s, int slot_index, const Detection& d, const ImageView& img) {
         const bool had_position = s.active && s.r.state != TrackState::Lost;
@@ -246,7 +247,11 @@ struct Tracker::Impl {
                 const double d = std::hypot(dets[k].x - px, dets[k].y - py);
                 // Far from where the marker was, a look-alike is likelier: demand a closer match.
                 if (!same_marker(s, dets[k], d > near ? kFarQuality : kNearQuality)) continue;
-                const bool ok = d <= gate || p.method == Method::WhyCode;
+                // Beyond the motion gate only a marker that reads like this one, and only once the
+                // slot has gone some frames without a detection (the view may have been cut or the
+                // camera moved); the kernel alone does not outweigh a verified detection.
+                const bool teleport = d > gate && s.r.frames_since_detection >= kTeleportFrames;
+                const bool ok = d <= gate || p.method == Method::WhyCode || teleport;
                 if (ok && d < best_d) { best_d = d; best = static_cast<int>(k); }
             }
             if (best >= 0 && !(p.method == Method::Convolution && s.conv.initialised())) {
