@@ -332,7 +332,8 @@ struct CircleDetector::Impl {
             }
             out.code_purity = cr.purity;
             if (p.require_code && (cr.purity < required_purity(p, e.b) ||
-                                   (cr.purity < p.weak_code_purity && cr.confidence < p.weak_code_confidence))) {
+                                   (p.bits <= 3 && cr.purity < p.weak_code_purity &&
+                                    cr.confidence < p.weak_code_confidence))) {
                 ++stats.rejected_code;
                 return false;
             }

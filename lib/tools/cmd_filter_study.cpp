@@ -78,7 +78,8 @@ Verdicts judge(const DetectorParams& defaults, const Sample& s) {
              (s.code_confidence < defaults.min_code_confidence ||
               s.spread * s.a > defaults.code_residual_abs_px + defaults.code_residual_ratio * s.a ||
               s.purity < required_purity(defaults, s.b) ||
-              (s.purity < defaults.weak_code_purity && s.code_confidence < defaults.weak_code_confidence));
+              (defaults.bits <= 3 && s.purity < defaults.weak_code_purity &&
+               s.code_confidence < defaults.weak_code_confidence));
     return v;
 }
 

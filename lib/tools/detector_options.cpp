@@ -18,12 +18,13 @@ std::string detector_option_help() {
            "  --max-radius PX       largest marker radius considered, px (default: no limit)\n"
            "  --inner-range-min D   inner-segment filter, lower bound of d (default per family)\n"
            "  --inner-range-max D   inner-segment filter, upper bound of d (default per family)\n"
-           "  --threshold-attempts N  thresholds tried per image when nothing is found (default 6)\n"
+           "  --threshold-attempts N  thresholds tried per image when nothing is found (default 4;\n"
+           "                        6 when tracking)\n"
            "  --no-filter           disable the inner-segment filter\n";
 }
 
-DetectorParams detector_params_from(const Args& a) {
-    DetectorParams p;
+DetectorParams detector_params_from(const Args& a, const DetectorParams& base) {
+    DetectorParams p = base;
     if (a.has("family") && !parse_family(a.str("family"), p.family))
         throw std::invalid_argument("option --family: expected whycode or whycon, got '" + a.str("family") + "'");
     p.bits = static_cast<int>(a.integer("bits", p.bits));
@@ -49,7 +50,7 @@ std::set<std::string> tracker_option_names() {
 
 TrackerParams tracker_params_from(const Args& args) {
     TrackerParams p;
-    p.detector = detector_params_from(args);
+    p.detector = detector_params_from(args, p.detector);
     if (args.has("method") && !parse_method(args.str("method"), p.method))
         throw std::invalid_argument("option --method: expected whycode, convolution or whycomb, got '" +
                                     args.str("method") + "'");

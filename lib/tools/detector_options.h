@@ -12,8 +12,9 @@ namespace whycomb::cli {
 
 std::set<std::string> detector_option_names();
 std::string detector_option_help();
-// Throws std::invalid_argument naming the option on bad values.
-DetectorParams detector_params_from(const Args& args);
+// The detector settings from `base` and the options given; throws std::invalid_argument naming
+// the option on bad values.
+DetectorParams detector_params_from(const Args& args, const DetectorParams& base = {});
 
 }  // namespace whycomb::cli
 

@@ -78,8 +78,10 @@ struct DetectorParams {
     double min_code_purity = 0.25;
     double code_purity_px = 6.5;
     // A code both impure and ambiguous (purity below weak_code_purity and confidence below
-    // weak_code_confidence) is rejected even where the size-dependent limits above allow each:
-    // small dark debris with an off-centre bright speck reads like that, small markers rarely.
+    // weak_code_confidence) is rejected even where the size-dependent limits above allow each,
+    // for codes of 2 or 3 bits: small dark debris with an off-centre bright speck reads like
+    // that, small markers rarely. (Longer codes are verification enough, and small markers with
+    // many bits read weakly.)
     double weak_code_purity = 0.5;
     double weak_code_confidence = 0.7;
     // Replace the binary centroid by an edge-weighted sub-pixel centre. Costs O(marker area).
@@ -88,7 +90,7 @@ struct DetectorParams {
     // Thresholds tried in one frame before giving up (the adaptive sweep of the reference tries
     // one per frame). More recovers faster from lighting changes; each try of a full-frame
     // search costs one pass over the image.
-    int threshold_attempts = 6;
+    int threshold_attempts = 4;
     // A tracked marker is first searched in a window of this many outer radii around its last
     // position before the whole frame is scanned.
     double local_window_radii = 3.0;

@@ -32,9 +32,18 @@ enum class TrackState {
 };
 const char* to_string(TrackState s);
 
+// The detector settings a tracker starts from: more thresholds per frame than for still images,
+// since a marker hidden in the first frames must be found as soon as it shows, and association
+// (same ID, size, reading quality, motion) keeps the look-alikes that more tries find away.
+inline DetectorParams tracking_detector_params() {
+    DetectorParams d;
+    d.threshold_attempts = 6;
+    return d;
+}
+
 struct TrackerParams {
     Method method = Method::WhyComb;
-    DetectorParams detector;
+    DetectorParams detector = tracking_detector_params();
     // Follow only the marker with this ID (1..N); 0 follows any marker.
     int target_id = 0;
     // Markers followed at once (slots in the result). The detector's max_markers is raised to it.
