@@ -35,7 +35,8 @@ void ConvTracker::init(const Ellipse& marker, MarkerFamily family) {
     const double support = 0.5 * (1.0 + geometry::kPaperRadius);
     reach_ = static_cast<int>(std::ceil(a * support));
     constexpr int S = 3;  // supersampling of the kernel edges
-    std::vector<double> w;
+    std::vector<double>& w = raw_;  // kept between inits: the fusion re-initialises every detection
+    w.clear();
     for (int y = -reach_; y <= reach_; ++y)
         for (int x = -reach_; x <= reach_; ++x) {
             double acc = 0;

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
-#include <utility>
 
 namespace whycomb {
 
@@ -22,8 +20,8 @@ void EdgeRingTracker::init(const Ellipse& marker, const ImageView& image) {
     // The outer edge (dark ring to white paper) points outwards, the sticker's rim (white paper
     // to the comb or a bee) inwards: a dark bee head matches the first ring only. (The code
     // annulus' edges were tried too: too faint on blurred 20-px markers to help.)
-    std::set<std::pair<int, int>> seen;
     auto add_ring = [&](double scale, double sign) {
+        const std::size_t first = dx_.size();
         const int n = std::max(16, static_cast<int>(std::ceil(2 * M_PI * a * scale)));
         for (int k = 0; k < n; ++k) {
             const double t = 2 * M_PI * k / n;
@@ -32,7 +30,9 @@ void EdgeRingTracker::init(const Ellipse& marker, const ImageView& image) {
             const double mx = b * std::cos(t), my = a * std::sin(t);  // normal in the ellipse frame
             const double norm = std::hypot(mx, my);
             const int ix = static_cast<int>(std::lround(x)), iy = static_cast<int>(std::lround(y));
-            if (!seen.insert({ix, iy}).second) continue;
+            // Samples run around the ring, so a pixel taken twice is taken by neighbours.
+            if (dx_.size() > first && dx_.back() == ix && dy_.back() == iy) continue;
+            if (k + 1 == n && dx_.size() > first && dx_[first] == ix && dy_[first] == iy) continue;
             dx_.push_back(ix);
             dy_.push_back(iy);
             nx_.push_back(static_cast<float>(sign * (c * mx - s * my) / norm));

@@ -53,7 +53,7 @@ private:
     mutable std::ptrdiff_t offsets_stride_ = -1;
     std::vector<float> weights_;       // zero-mean kernel values
     double weight_norm_ = 0;           // sqrt(sum of squared weights)
-    mutable std::vector<float> scores_;
+    std::vector<double> raw_;          // kernel values before centring (scratch of init)
 };
 
 }  // namespace whycomb
