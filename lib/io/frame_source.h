@@ -2,6 +2,8 @@
 // name), a printf-style pattern (frames/%05d.png) or a video file.
 #pragma once
 
+#include "whycomb/image_view.h"
+
 #include <opencv2/core.hpp>
 
 #include <cstdint>
@@ -10,6 +12,12 @@
 #include <vector>
 
 namespace whycomb::io {
+
+// A zero-copy view of a single-channel 8- or 16-bit cv::Mat (as read_gray() and next() give).
+inline ImageView view_of(const cv::Mat& gray) {
+    return gray.depth() == CV_16U ? ImageView(gray.ptr<std::uint16_t>(), gray.cols, gray.rows, gray.step)
+                                  : ImageView(gray.ptr<std::uint8_t>(), gray.cols, gray.rows, gray.step);
+}
 
 // Reads one image as single-channel 8- or 16-bit (colour is converted to luma). Throws
 // std::runtime_error naming the file when it cannot be read.

@@ -85,15 +85,20 @@ double ConvTracker::score_impl(const ImageViewT<Pixel>& img, int x, int y) const
     return sw / (weight_norm_ * std::sqrt(var));
 }
 
+// Byte offsets of the kernel's support for this row stride and pixel size, recomputed only when
+// they change (a stream keeps its stride).
+void ConvTracker::prepare_offsets(std::ptrdiff_t stride, std::size_t pixel_size) const {
+    const std::ptrdiff_t px = static_cast<std::ptrdiff_t>(pixel_size);
+    const std::ptrdiff_t key = stride * 4 + px;
+    if (offsets_stride_ == key) return;
+    for (std::size_t k = 0; k < dx_.size(); ++k) offsets_[k] = dy_[k] * stride + dx_[k] * px;
+    offsets_stride_ = key;
+}
+
 template <class Pixel>
 ConvMatch ConvTracker::match_impl(const ImageViewT<Pixel>& img, double px, double py, double half) const {
     ConvMatch best;
-    const std::ptrdiff_t key = img.stride_bytes * 4 + static_cast<std::ptrdiff_t>(sizeof(Pixel));
-    if (offsets_stride_ != key) {
-        for (std::size_t k = 0; k < dx_.size(); ++k)
-            offsets_[k] = dy_[k] * img.stride_bytes + dx_[k] * static_cast<std::ptrdiff_t>(sizeof(Pixel));
-        offsets_stride_ = key;
-    }
+    prepare_offsets(img.stride_bytes, sizeof(Pixel));
     const int x0 = std::max(reach_, static_cast<int>(std::floor(px - half)));
     const int x1 = std::min(img.width - 1 - reach_, static_cast<int>(std::ceil(px + half)));
     const int y0 = std::max(reach_, static_cast<int>(std::floor(py - half)));
@@ -145,18 +150,11 @@ ConvMatch ConvTracker::match(const ImageView& image, double px, double py, doubl
 double ConvTracker::score_at(const ImageView& image, int x, int y) const {
     if (!initialised() || image.empty()) return 0;
     if (x < reach_ || y < reach_ || x >= image.width - reach_ || y >= image.height - reach_) return 0;
-    auto fix = [&](std::ptrdiff_t px_size) {
-        const std::ptrdiff_t key = image.stride_bytes * 4 + px_size;
-        if (offsets_stride_ != key) {
-            for (std::size_t k = 0; k < dx_.size(); ++k) offsets_[k] = dy_[k] * image.stride_bytes + dx_[k] * px_size;
-            offsets_stride_ = key;
-        }
-    };
     if (image.format == PixelFormat::Gray8) {
-        fix(1);
+        prepare_offsets(image.stride_bytes, 1);
         return score_impl(image.as8(), x, y);
     }
-    fix(2);
+    prepare_offsets(image.stride_bytes, 2);
     return score_impl(image.as16(), x, y);
 }
 

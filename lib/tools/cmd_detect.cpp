@@ -43,9 +43,7 @@ int cmd_detect(int argc, char** argv) {
             status = 1;
             continue;
         }
-        const ImageView view = img.depth() == CV_16U
-                                   ? ImageView(img.ptr<std::uint16_t>(), img.cols, img.rows, img.step)
-                                   : ImageView(img.ptr<std::uint8_t>(), img.cols, img.rows, img.step);
+        const ImageView view = io::view_of(img);
         detector.detect(view, {}, found);
         for (const Detection& d : found)
             std::printf("%s,%d,%.4f,%.4f,%.5f,%.3f,%.3f,%.3f,%.5f,%d,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f\n", path.c_str(), d.id,

@@ -176,9 +176,7 @@ int cmd_eval(int argc, char** argv) {
         if (frame >= n_truth)
             throw std::runtime_error(
                 count_mismatch(results.truth_path, n_truth, results.input, frame + 1, true));
-        const ImageView view = gray.depth() == CV_16U
-                                   ? ImageView(gray.ptr<std::uint16_t>(), gray.cols, gray.rows, gray.step)
-                                   : ImageView(gray.ptr<std::uint8_t>(), gray.cols, gray.rows, gray.step);
+        const ImageView view = io::view_of(gray);
         const bool marker_present = results.truth[static_cast<std::size_t>(frame)].present;
         for (std::size_t k = 0; k < trackers.size(); ++k) {
             eval::MethodRun& run = results.methods[k];

@@ -68,9 +68,7 @@ int cmd_track(int argc, char** argv) {
     long states[3] = {0, 0, 0};
     double seconds = 0;
     while (source->next(frame, pts)) {
-        const ImageView view = frame.depth() == CV_16U
-                                   ? ImageView(frame.ptr<std::uint16_t>(), frame.cols, frame.rows, frame.step)
-                                   : ImageView(frame.ptr<std::uint8_t>(), frame.cols, frame.rows, frame.step);
+        const ImageView view = io::view_of(frame);
         const auto t0 = std::chrono::steady_clock::now();
         const FrameResult& r = tracker.process(view);
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

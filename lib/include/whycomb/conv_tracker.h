@@ -45,6 +45,7 @@ private:
     ConvMatch match_impl(const ImageViewT<Pixel>& img, double px, double py, double half) const;
     template <class Pixel>
     double score_impl(const ImageViewT<Pixel>& img, int x, int y) const;
+    void prepare_offsets(std::ptrdiff_t stride, std::size_t pixel_size) const;
 
     Ellipse shape_;
     int reach_ = 0;                    // kernel half-extent, px
