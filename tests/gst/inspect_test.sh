@@ -25,8 +25,10 @@ for want in "Filter/Analyzer/Video" "WhyComb marker tracker" "WhycombMeta" \
         missing=$((missing + 1))
     fi
 done
-# Nothing in the plugin directory failed to load.
-if gst-inspect-1.0 -b | grep -q whycomb; then
+# The plugin did not fail to load. (GStreamer scans GST_PLUGIN_PATH recursively, so in the build
+# tree it also tries the metadata library in gst/metalib/, which is not a plugin and is listed as
+# blacklisted; installed, that library lives in libdir, outside the plugin directory.)
+if gst-inspect-1.0 -b | grep -q 'libgstwhycomb\.so'; then
     echo "a whycomb file is blacklisted:" >&2
     gst-inspect-1.0 -b >&2
     missing=$((missing + 1))
