@@ -9,6 +9,8 @@ whycomb_sources = files(
   'src/code_reader.cpp',
   'src/circle_detector.cpp',
   'src/marker_profile.cpp',
+  'src/appearance.cpp',
+  'src/body_tracker.cpp',
   'src/marker_renderer.cpp',
   'src/conv_tracker.cpp',
   'src/edge_tracker.cpp',

@@ -2,6 +2,7 @@
 
 #include "whycomb/inner_filter.h"
 #include "whycomb/marker_geometry.h"
+#include "whycomb/appearance.h"
 #include "whycomb/marker_profile.h"
 
 #include <Eigen/Eigenvalues>
@@ -340,8 +341,22 @@ struct CircleDetector::Impl {
             out.id = p.decode_id ? cr.id : 0;
             out.angle = cr.angle;
             out.id_confidence = cr.confidence;
+            if (cr.id != 0) {
+                const Appearance a =
+                    appearance_match(any, centred, cr.angle, p.family, p.bits, reader.necklace().word(cr.id));
+                out.appearance = a.print;
+                out.teeth_appearance = a.teeth;
+                out.rim_step = a.rim;
+            }
         } else {
             out.angle = e.axis_angle;
+            Ellipse centred = e;
+            centred.x = out.x;
+            centred.y = out.y;
+            const Appearance a = appearance_match(any, centred, out.angle, p.family, p.bits, 0);
+            out.appearance = a.print;
+            out.teeth_appearance = a.teeth;
+            out.rim_step = a.rim;
         }
         ++stats.accepted;
         return true;

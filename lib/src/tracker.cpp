@@ -1,5 +1,6 @@
 #include "whycomb/tracker.h"
 
+#include "whycomb/body_tracker.h"
 #include "whycomb/conv_tracker.h"
 #include "whycomb/edge_tracker.h"
 
@@ -59,6 +60,8 @@ struct Slot {
     ConvTracker conv;         // the paper's intensity kernel (the convolution baseline)
     EdgeRingTracker edge;     // the occlusion-robust edge kernel (the fusion)
     int lost_frames = 0;      // consecutive lost frames: how long since it was last seen
+    BodyTracker body;         // the queen's surroundings, for frames with the marker hidden
+    int hidden_frames = 0;    // consecutive frames followed by the body alone
 };
 
 }  // namespace
@@ -133,8 +136,9 @@ struct Tracker::Impl {
     static constexpr double kReplaceQuality = 2.0;  // a far better reading replaces a followed one
     static constexpr int kTeleportFrames = 1;       // frames without a detection before a jump
 
-    void accept_detection(Slot& s, int slot_index, const Detection& d, const ImageView& img) {
-        const bool had_position = s.active && s.r.state != TrackState::Lost;
+    void accept_detection(Slot& s, int slot_index, const Detection& d, const ImageView& img, bool jump) {
+        // After a jump the old position says nothing about the motion.
+        const bool had_position = s.active && s.r.state != TrackState::Lost && !jump;
         const double px = s.r.x, py = s.r.y;
         s.active = true;
         s.r.slot = slot_index;
@@ -164,6 +168,8 @@ struct Tracker::Impl {
             at.y = d.y;
             s.edge.init(at, img);
         }
+        s.hidden_frames = 0;
+        capture_body(s, img);
     }
 
     void update_velocity(Slot& s, bool had_position, double px, double py) {
@@ -182,11 +188,84 @@ struct Tracker::Impl {
     }
 
     void set_lost(Slot& s) {
+        s.body.clear();
+        s.hidden_frames = 0;
         s.r.state = TrackState::Lost;
         s.r.confidence = 0;
         s.vx = s.vy = 0;
         ++s.lost_frames;
     }
+
+    // The motion gate of a slot: how far from its predicted position its marker can be now.
+    double gate_of(const Slot& s) const {
+        const double r = std::max(s.r.a, p.detector.min_radius);
+        const double gate = (p.search_window + 1.0) * r;
+        // A hidden marker may have walked on: the gate grows with the frames since it was seen.
+        if (s.r.state != TrackState::Lost) return gate;
+        return p.max_speed > 0 ? gate + p.max_speed * r * s.lost_frames : 1e300;
+    }
+
+    // Whether a detection may start or move a track on its own: it must look like the print
+    // (appearance.h), not only pass the segment and code tests a look-alike may pass.
+    bool acquirable(const Detection& d) const {
+        return d.appearance >= kAcquireAppearance && d.rim_step >= kAcquireRim;
+    }
+
+    // The nearest detection within the slot's motion gate that can be its marker, or -1. Right
+    // around the marker a partly hidden reading is accepted; elsewhere in the gate (a lost
+    // marker that may have walked on) only one that reads well and looks like a print.
+    int near_candidate(const Slot& s) const {
+        double px, py;
+        predict(s, px, py);
+        const double r = std::max(s.r.a, p.detector.min_radius);
+        const double near = (p.search_window + 1.0) * r;
+        const double gate = gate_of(s);
+        int best = -1;
+        double best_d = 1e300;
+        for (std::size_t k = 0; k < dets.size(); ++k) {
+            if (!id_acceptable(dets[k].id)) continue;
+            const double d = std::hypot(dets[k].x - px, dets[k].y - py);
+            if (d > gate || d >= best_d) continue;
+            const bool close = d <= near;
+            if (!same_marker(s, dets[k], close ? kNearQuality : kFarQuality)) continue;
+            if (!close && p.method == Method::WhyComb && !acquirable(dets[k])) continue;
+            best_d = d;
+            best = static_cast<int>(k);
+        }
+        return best;
+    }
+
+    // The best-reading detection beyond the motion gate that can be the slot's marker, or -1.
+    int far_candidate(const Slot& s) const {
+        double px, py;
+        predict(s, px, py);
+        const double gate = gate_of(s);
+        int best = -1;
+        double best_q = -1;
+        for (std::size_t k = 0; k < dets.size(); ++k) {
+            if (used[k] || !id_acceptable(dets[k].id)) continue;
+            if (std::hypot(dets[k].x - px, dets[k].y - py) <= gate) continue;
+            if (!same_marker(s, dets[k], kFarQuality)) continue;
+            if (p.method == Method::WhyComb && !acquirable(dets[k])) continue;
+            const double q = quality(dets[k]);
+            if (q > best_q) { best_q = q; best = static_cast<int>(k); }
+        }
+        return best;
+    }
+
+    // The kernel's score at the slot's predicted position (NaN when it cannot tell).
+    double kernel_score(Slot& s, const ImageView& img) const {
+        if (!s.edge.initialised()) return NAN;
+        double px, py;
+        predict(s, px, py);
+        const double r = std::max(s.conv.shape().a, 2.0);
+        const ConvMatch m = s.edge.match(img, px, py, std::min(p.search_window * r, p.max_speed * r + 2.0));
+        return m.valid ? m.score : NAN;
+    }
+
+    static constexpr double kAcquireAppearance = 0.85;  // appearance to start or move a track
+    static constexpr double kAcquireRim = 0.15;         // and the sticker's edge on the thorax
+    static constexpr double kHoldScore = 0.5;           // kernel score that defers a jump a frame
 
     const FrameResult& process(const ImageView& img) {
         if (img.width != width || img.height != height) {
@@ -219,45 +298,45 @@ struct Tracker::Impl {
             // scanned when one is missing or lost, and every rescan_interval frames in case a
             // slot follows a look-alike while the marker is elsewhere.
             const bool rescan = p.rescan_interval > 0 && result.frame % static_cast<std::uint64_t>(p.rescan_interval) == 0;
-            const bool need_full = !all_active || !any_tracked_well || rescan ||
-                                   std::any_of(slots.begin(), slots.end(), [](const Slot& s) {
-                                       return s.active && s.r.state == TrackState::Lost;
-                                   });
-            detector.detect(img, hints, dets, need_full || p.method == Method::WhyCode);
+            bool full = !all_active || !any_tracked_well || rescan || p.method == Method::WhyCode ||
+                        std::any_of(slots.begin(), slots.end(), [](const Slot& s) {
+                            return s.active && s.r.state == TrackState::Lost;
+                        });
+            detector.detect(img, hints, dets, full);
+            // The local search found nothing for a followed marker: it is hidden, or the view was
+            // cut or moved and the marker is elsewhere. Look at the whole frame before the kernel
+            // holds a position that may be stale.
+            if (!full && p.method == Method::WhyComb &&
+                std::any_of(slots.begin(), slots.end(), [&](const Slot& s) { return s.active && near_candidate(s) < 0; })) {
+                detector.detect(img, hints, dets, true);
+            }
         }
         used.assign(dets.size(), 0);
 
         // Associate detections with slots: by ID when both are known, then by appearance (a
-        // marker keeps its size and its print contrast), then the nearest within the window.
+        // marker keeps its size and its print contrast), then the nearest within the motion gate.
         for (std::size_t si = 0; si < slots.size(); ++si) {
             Slot& s = slots[si];
             if (!s.active) continue;
-            double px, py;
-            predict(s, px, py);
-            const double r = std::max(s.r.a, p.detector.min_radius);
-            double gate = (p.search_window + 1.0) * r;
-            // A hidden marker may have walked on: the gate grows with the frames since it was seen.
-            if (s.r.state == TrackState::Lost)
-                gate = p.max_speed > 0 ? gate + p.max_speed * r * s.lost_frames : 1e300;
-            int best = -1;
-            double best_d = 1e300;
-            const double near = (p.search_window + 1.0) * r;
-            for (std::size_t k = 0; k < dets.size(); ++k) {
-                if (used[k] || !id_acceptable(dets[k].id)) continue;
-                const double d = std::hypot(dets[k].x - px, dets[k].y - py);
-                // Far from where the marker was, a look-alike is likelier: demand a closer match.
-                if (!same_marker(s, dets[k], d > near ? kFarQuality : kNearQuality)) continue;
-                // Beyond the motion gate only a marker that reads like this one, and only once the
-                // slot has gone some frames without a detection (the view may have been cut or the
-                // camera moved); the kernel alone does not outweigh a verified detection.
-                const bool teleport = d > gate && s.r.frames_since_detection >= kTeleportFrames;
-                const bool ok = d <= gate || p.method == Method::WhyCode || teleport;
-                if (ok && d < best_d) { best_d = d; best = static_cast<int>(k); }
-            }
-            if (best >= 0 && !(p.method == Method::Convolution && s.conv.initialised())) {
-                used[static_cast<std::size_t>(best)] = 1;
-                accept_detection(s, static_cast<int>(si), dets[static_cast<std::size_t>(best)], img);
+            const int near = near_candidate(s);
+            if (near >= 0 && !(p.method == Method::Convolution && s.conv.initialised())) {
+                used[static_cast<std::size_t>(near)] = 1;
+                accept_detection(s, static_cast<int>(si), dets[static_cast<std::size_t>(near)], img, false);
                 continue;
+            }
+            // Beyond the motion gate: only a detection that reads like this marker and looks
+            // like a print (the view may have been cut or the camera moved). It wins at once
+            // when the kernel does not see the marker clearly where it was; the kernel alone
+            // does not outweigh such a detection for long.
+            const int far = p.method == Method::Convolution ? -1 : far_candidate(s);
+            if (far >= 0) {
+                const bool jump = p.method == Method::WhyCode || s.r.frames_since_detection >= kTeleportFrames ||
+                                  !(kernel_score(s, img) >= kHoldScore);
+                if (jump) {
+                    used[static_cast<std::size_t>(far)] = 1;
+                    accept_detection(s, static_cast<int>(si), dets[static_cast<std::size_t>(far)], img, true);
+                    continue;
+                }
             }
             track_without_detection(s, img);
         }
@@ -268,18 +347,20 @@ struct Tracker::Impl {
             double best_q = -1;
             for (std::size_t k = 0; k < dets.size(); ++k) {
                 if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
+                if (p.method == Method::WhyComb && !acquirable(dets[k])) continue;
                 const double q = quality(dets[k]);
                 if (q > best_q) { best_q = q; best = static_cast<int>(k); }
             }
             if (best < 0) break;
             used[static_cast<std::size_t>(best)] = 1;
             slots[si].r = MarkerResult{};
-            accept_detection(slots[si], static_cast<int>(si), dets[static_cast<std::size_t>(best)], img);
+            accept_detection(slots[si], static_cast<int>(si), dets[static_cast<std::size_t>(best)], img, true);
         }
         // A slot that started on a look-alike (the marker hidden in the first frames) must not
         // keep it: a detection that reads far better than what a slot follows takes the slot.
         for (std::size_t k = 0; k < dets.size(); ++k) {
             if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
+            if (p.method == Method::WhyComb && !acquirable(dets[k])) continue;
             Slot* weakest = nullptr;
             for (Slot& s : slots)
                 if (s.active && (!weakest || s.quality < weakest->quality)) weakest = &s;
@@ -287,7 +368,7 @@ struct Tracker::Impl {
             used[k] = 1;
             const int index = weakest->r.slot;
             *weakest = Slot{};
-            accept_detection(*weakest, index, dets[k], img);
+            accept_detection(*weakest, index, dets[k], img, true);
         }
         for (const Slot& s : slots)
             if (s.active) result.markers.push_back(s.r);
@@ -330,10 +411,36 @@ struct Tracker::Impl {
                 if (m.valid && m.score < kFarScore) m.valid = false;
             }
         }
-        if (!m.valid || (fusion && m.score < p.min_correlation)) {
+        bool kernel_ok = m.valid && !(fusion && m.score < p.min_correlation);
+        // The queen's surroundings where the marker was last seen clearly: they move with her
+        // while the marker is hidden, and are replaced when the view is cut.
+        ConvMatch body;
+        if (fusion && !lost && s.body.captured()) body = s.body.match(img, px, py, body_shift(r));
+        const bool body_ok = body.valid && body.score >= kBodyScore && s.hidden_frames < kMaxHiddenFrames;
+        if (kernel_ok && body.valid && body.score < kCutScore) {
+            set_lost(s);  // the kernel holds some edge, but not in the scene it was in
+            return;
+        }
+        // A faint edge match that strays from where the body says the queen is has latched
+        // onto the bee over her.
+        if (kernel_ok && m.score < kWeakKernel && body_ok && s.hidden_frames < kFreshBody && std::hypot(m.x - body.x, m.y - body.y) > kAgreeRadii * r)
+            kernel_ok = false;
+        if (!kernel_ok) {
+            if (body_ok) {
+                // No usable edge of the marker is left: follow the queen's body for a while.
+                ++s.hidden_frames;
+                s.r.state = TrackState::Tracked;
+                s.r.x = body.x;
+                s.r.y = body.y;
+                s.r.confidence = 0.5 * body.score * (1.0 - double(s.hidden_frames) / kMaxHiddenFrames);
+                update_velocity(s, true, px0, py0);
+                if (kFollowBody) capture_body(s, img);
+                return;
+            }
             set_lost(s);
             return;
         }
+        s.hidden_frames = 0;
         const bool had_position = s.r.state != TrackState::Lost;
         s.r.state = TrackState::Tracked;
         s.r.x = m.x;
@@ -341,7 +448,31 @@ struct Tracker::Impl {
         s.r.confidence = std::clamp(m.score, 0.0, 1.0);
         s.lost_frames = 0;
         update_velocity(s, had_position, px0, py0);
+        if (m.score >= kAnchorKernel) capture_body(s, img);
     }
+
+    // The body patch: five marker radii around the marker (thorax, abdomen, the court's heads),
+    // sampled at about a quarter of the radius.
+    void capture_body(Slot& s, const ImageView& img) const {
+        if (p.method != Method::WhyComb) return;
+        const double r = std::max(s.r.a, 2.0);
+        s.body.capture(img, s.r.x, s.r.y, static_cast<int>(std::ceil(kBodyRadii * r)),
+                       std::max(1, static_cast<int>(std::lround(r / 4))));
+    }
+    int body_shift(double r) const {
+        const double reach = p.max_speed > 0 ? p.max_speed * r + 2.0 : p.search_window * r;
+        return static_cast<int>(std::ceil(std::min(reach, p.search_window * r)));
+    }
+
+    static constexpr double kBodyRadii = 5.0;
+    static constexpr double kAnchorKernel = 0.0;    // kernel score that re-takes the body patch
+    static constexpr bool kFollowBody = true;
+    static constexpr int kFreshBody = 3;         // hidden frames in which the body overrules a faint edge
+    static constexpr double kWeakKernel = 0.35;     // below it the kernel must agree with the body
+    static constexpr double kAgreeRadii = 0.3;
+    static constexpr double kBodyScore = 0.8;       // body match that follows a hidden marker
+    static constexpr double kCutScore = 0.5;        // body match below which the scene changed
+    static constexpr int kMaxHiddenFrames = 25;     // longest run followed by the body alone
 
     static constexpr double kReacquireMargin = 0.2;   // extra edge score to resume from lost
     static constexpr double kFarWindowRadii = 8.0;    // widest kernel search for a lost marker

@@ -33,6 +33,9 @@ struct Detection {
     double ring_dark = 0;
     double edge_rms = 0;           // outer edge's deviation from the ellipse, in radii
     double contrast = 0;           // (mean white - mean black) / full scale
+    double appearance = 0;         // correlation with the ideal print of the read code, -1..1,
+    double teeth_appearance = 0;   // and of its code annulus alone (appearance.h)
+    double rim_step = 0;           // the sticker's cut edge (appearance.h)
     std::int64_t outer_pixels = 0; // pixels of the dark ring segment (with the code teeth)
     std::int64_t inner_pixels = 0; // pixels of the bright centre segment
 };

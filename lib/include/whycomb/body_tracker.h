@@ -1,0 +1,47 @@
+// Follows the queen while a worker hides her whole marker: the patch around the marker (her
+// thorax, abdomen, the court that moves with her, the bee on top) matched from frame to frame.
+//
+// When no part of the marker's edge is left to see, the marker kernels have nothing to hold on
+// to, but the queen's large body and her court still move with her. The patch is taken where
+// the marker was last seen clearly and kept (re-taking it every frame lets it drift onto the
+// bee that crawls over her); the match is a zero-mean normalised correlation, so fog and light
+// changes drop out and the score is a confidence. As she turns or the court rearranges, the score
+// falls and the tracker gives up honestly. A cut to another part of the comb, or a camera move,
+// replaces the patch's content at once: the same score tells the tracker that a held position
+// has gone stale.
+#pragma once
+
+#include "whycomb/conv_tracker.h"
+#include "whycomb/image_view.h"
+
+#include <vector>
+
+namespace whycomb {
+
+class BodyTracker {
+public:
+    // Takes the patch of half-size `half` px around (x, y), every `step` px. Leaves the
+    // tracker empty when the patch leaves the image.
+    void capture(const ImageView& image, double x, double y, int half, int step);
+    bool captured() const { return !values_.empty(); }
+    void clear() { values_.clear(); }
+    double x() const { return x_; }
+    double y() const { return y_; }
+
+    // Best position of the patch's centre within `shift` px of (px, py); score = ZNCC.
+    ConvMatch match(const ImageView& image, double px, double py, int shift) const;
+
+private:
+    template <class Pixel>
+    void capture_impl(const ImageViewT<Pixel>& img, int cx, int cy);
+    template <class Pixel>
+    ConvMatch match_impl(const ImageViewT<Pixel>& img, int x0, int y0, int shift) const;
+
+    double x_ = 0, y_ = 0;           // where the patch was taken (its centre, a whole pixel)
+    double frac_x_ = 0, frac_y_ = 0;  // the tracked position's offset from that pixel
+    int half_ = 0, step_ = 1;
+    std::vector<float> values_;  // zero-mean patch, row by row
+    double norm_ = 0;            // sqrt(sum of squares) of values_
+};
+
+}  // namespace whycomb

@@ -1,0 +1,100 @@
+#include "whycomb/body_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace whycomb {
+
+template <class Pixel>
+void BodyTracker::capture_impl(const ImageViewT<Pixel>& img, int cx, int cy) {
+    const int n = 2 * (half_ / step_) + 1;
+    values_.resize(static_cast<std::size_t>(n) * n);
+    double sum = 0;
+    std::size_t k = 0;
+    for (int j = 0; j < n; ++j) {
+        const Pixel* row = img.row(cy - half_ + j * step_);
+        for (int i = 0; i < n; ++i, ++k) {
+            values_[k] = static_cast<float>(row[cx - half_ + i * step_]);
+            sum += values_[k];
+        }
+    }
+    const float mean = static_cast<float>(sum / values_.size());
+    double sq = 0;
+    for (float& v : values_) {
+        v -= mean;
+        sq += double(v) * v;
+    }
+    norm_ = std::sqrt(sq);
+    if (!(norm_ > 0)) values_.clear();  // a flat patch cannot be followed
+}
+
+void BodyTracker::capture(const ImageView& image, double x, double y, int half, int step) {
+    values_.clear();
+    half_ = std::max(1, half);
+    step_ = std::clamp(step, 1, half_);
+    half_ -= half_ % step_;
+    const int cx = static_cast<int>(std::lround(x)), cy = static_cast<int>(std::lround(y));
+    if (image.empty() || cx - half_ < 0 || cy - half_ < 0 || cx + half_ >= image.width || cy + half_ >= image.height)
+        return;
+    x_ = cx;
+    y_ = cy;
+    // The reported position is sub-pixel, the patch whole-pixel: keep the difference.
+    frac_x_ = x - cx;
+    frac_y_ = y - cy;
+    if (image.format == PixelFormat::Gray8) capture_impl(image.as8(), cx, cy);
+    else capture_impl(image.as16(), cx, cy);
+}
+
+template <class Pixel>
+ConvMatch BodyTracker::match_impl(const ImageViewT<Pixel>& img, int x0, int y0, int shift) const {
+    const int n = 2 * (half_ / step_) + 1;
+    const int count = n * n;
+    auto score = [&](int cx, int cy) {
+        if (cx - half_ < 0 || cy - half_ < 0 || cx + half_ >= img.width || cy + half_ >= img.height) return -2.0;
+        double s = 0, si = 0, sii = 0;
+        std::size_t k = 0;
+        for (int j = 0; j < n; ++j) {
+            const Pixel* row = img.row(cy - half_ + j * step_) + (cx - half_);
+            float acc = 0, ai = 0, aii = 0;
+            for (int i = 0; i < n; ++i, ++k) {
+                const float v = static_cast<float>(row[i * step_]);
+                acc += v * values_[k];
+                ai += v;
+                aii += v * v;
+            }
+            s += acc;
+            si += ai;
+            sii += aii;
+        }
+        const double var = sii - si * si / count;
+        return var > 0 ? s / (std::sqrt(var) * norm_) : 0.0;  // the template is zero-mean
+    };
+    ConvMatch best;
+    double top = -2;
+    int bx = x0, by = y0;
+    for (int dy = -shift; dy <= shift; ++dy)
+        for (int dx = -shift; dx <= shift; ++dx) {
+            const double sc = score(x0 + dx, y0 + dy);
+            if (sc > top) { top = sc; bx = x0 + dx; by = y0 + dy; }
+        }
+    if (top < -1) return best;
+    best.valid = true;
+    best.score = top;
+    auto vertex = [](double l, double c, double r) {
+        const double den = l - 2 * c + r;
+        return den < 0 && l > -2 && r > -2 ? std::clamp(0.5 * (l - r) / den, -0.5, 0.5) : 0.0;
+    };
+    best.x = bx + frac_x_ + vertex(score(bx - 1, by), top, score(bx + 1, by));
+    best.y = by + frac_y_ + vertex(score(bx, by - 1), top, score(bx, by + 1));
+    return best;
+}
+
+ConvMatch BodyTracker::match(const ImageView& image, double px, double py, int shift) const {
+    if (values_.empty() || image.empty()) return {};
+    shift = std::max(0, shift);
+    const int x0 = static_cast<int>(std::lround(px - frac_x_)), y0 = static_cast<int>(std::lround(py - frac_y_));
+    if (image.format == PixelFormat::Gray8) return match_impl(image.as8(), x0, y0, shift);
+    return match_impl(image.as16(), x0, y0, shift);
+}
+
+}  // namespace whycomb
