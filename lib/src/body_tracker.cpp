@@ -8,22 +8,33 @@ namespace whycomb {
 template <class Pixel>
 void BodyTracker::capture_impl(const ImageViewT<Pixel>& img, int cx, int cy) {
     const int n = 2 * (half_ / step_) + 1;
-    values_.resize(static_cast<std::size_t>(n) * n);
-    double sum = 0;
+    const std::size_t count = static_cast<std::size_t>(n) * n;
+    values_.resize(count);
+    weights_.resize(count);
+    // Gaussian weights: the queen and the bees on her count most, the static comb at the
+    // patch's border least (it would hold the match back while she walks).
+    const double sigma = 0.5 * half_;
+    double sum = 0, wsum = 0;
     std::size_t k = 0;
     for (int j = 0; j < n; ++j) {
         const Pixel* row = img.row(cy - half_ + j * step_);
+        const double dy = (j * step_ - half_) / sigma;
         for (int i = 0; i < n; ++i, ++k) {
+            const double dx = (i * step_ - half_) / sigma;
+            weights_[k] = static_cast<float>(std::exp(-0.5 * (dx * dx + dy * dy)));
             values_[k] = static_cast<float>(row[cx - half_ + i * step_]);
-            sum += values_[k];
+            sum += double(weights_[k]) * values_[k];
+            wsum += weights_[k];
         }
     }
-    const float mean = static_cast<float>(sum / values_.size());
+    const double mean = sum / wsum;
     double sq = 0;
-    for (float& v : values_) {
-        v -= mean;
-        sq += double(v) * v;
+    for (k = 0; k < count; ++k) {
+        const double t = values_[k] - mean;
+        sq += weights_[k] * t * t;
+        values_[k] = static_cast<float>(weights_[k] * t);  // stored as w * (t - mean_w)
     }
+    weight_sum_ = wsum;
     norm_ = std::sqrt(sq);
     if (!(norm_ > 0)) values_.clear();  // a flat patch cannot be followed
 }
@@ -48,7 +59,8 @@ void BodyTracker::capture(const ImageView& image, double x, double y, int half, 
 template <class Pixel>
 ConvMatch BodyTracker::match_impl(const ImageViewT<Pixel>& img, int x0, int y0, int shift) const {
     const int n = 2 * (half_ / step_) + 1;
-    const int count = n * n;
+    // Weighted ZNCC: sum w t' v / sqrt(sum w t'^2 * sum w (v - mean_w v)^2), t' the template
+    // less its weighted mean (values_ holds w t'; its weighted sum is zero, so v needs no centring).
     auto score = [&](int cx, int cy) {
         if (cx - half_ < 0 || cy - half_ < 0 || cx + half_ >= img.width || cy + half_ >= img.height) return -2.0;
         double s = 0, si = 0, sii = 0;
@@ -58,16 +70,17 @@ ConvMatch BodyTracker::match_impl(const ImageViewT<Pixel>& img, int x0, int y0, 
             float acc = 0, ai = 0, aii = 0;
             for (int i = 0; i < n; ++i, ++k) {
                 const float v = static_cast<float>(row[i * step_]);
+                const float wv = weights_[k] * v;
                 acc += v * values_[k];
-                ai += v;
-                aii += v * v;
+                ai += wv;
+                aii += wv * v;
             }
             s += acc;
             si += ai;
             sii += aii;
         }
-        const double var = sii - si * si / count;
-        return var > 0 ? s / (std::sqrt(var) * norm_) : 0.0;  // the template is zero-mean
+        const double var = sii - si * si / weight_sum_;
+        return var > 0 ? s / (std::sqrt(var) * norm_) : 0.0;
     };
     ConvMatch best;
     double top = -2;

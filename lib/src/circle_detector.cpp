@@ -498,11 +498,12 @@ struct CircleDetector::Impl {
     }
 
     template <class Pixel>
-    void full(const ImageViewT<Pixel>& img, const ImageView& any, int wanted) {
+    void full(const ImageViewT<Pixel>& img, const ImageView& any, int wanted, int max_passes) {
         const Box box{0, 0, W - 1, H - 1};
         const int range = any.max_value() + 1;
         const int base = global_threshold >= 0 ? global_threshold : range / 2;
-        for (int attempt = 0; attempt < p.threshold_attempts && wanted > 0; ++attempt) {
+        const int passes = std::min(p.threshold_attempts, max_passes);
+        for (int attempt = 0; attempt < passes && wanted > 0; ++attempt) {
             int thr = base;
             if (attempt > 0) {
                 thr = std::clamp(base + sweep_offset(sweep_index) * range / 16, 1, range - 1);
@@ -515,14 +516,14 @@ struct CircleDetector::Impl {
 
     template <class Pixel>
     void detect(const ImageViewT<Pixel>& img, const ImageView& any, const std::vector<SearchHint>& hints,
-                bool full_frame) {
+                bool full_frame, int max_passes) {
         for (const SearchHint& h : hints) {
             if (static_cast<int>(found.size()) >= p.max_markers) break;
             if (!(h.x >= 0 && h.y >= 0 && h.x < W && h.y < H)) continue;
             near(img, any, h);
         }
         const int missing = p.max_markers - static_cast<int>(found.size());
-        if (missing > 0 && full_frame) full(img, any, missing);
+        if (missing > 0 && full_frame) full(img, any, missing, max_passes);
         if (!found.empty()) {
             // The next full search starts from the threshold that worked.
             global_threshold = found.front().threshold;
@@ -574,14 +575,20 @@ int CircleDetector::global_threshold() const { return impl_->global_threshold; }
 
 void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint>& hints,
                             std::vector<Detection>& out, bool full_frame) {
+    detect(image, hints, out, full_frame, impl_->p.threshold_attempts);
+}
+
+void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint>& hints,
+                            std::vector<Detection>& out, bool full_frame, int max_passes) {
     Impl& m = *impl_;
     m.stats.clear();
     m.found.clear();
     out.clear();
     if (image.empty() || image.width < 3 || image.height < 3) return;
     m.prepare(image.width, image.height, image.format);
-    if (image.format == PixelFormat::Gray8) m.detect(image.as8(), image, hints, full_frame);
-    else m.detect(image.as16(), image, hints, full_frame);
+    max_passes = std::max(1, max_passes);
+    if (image.format == PixelFormat::Gray8) m.detect(image.as8(), image, hints, full_frame, max_passes);
+    else m.detect(image.as16(), image, hints, full_frame, max_passes);
     out = m.found;
 }
 

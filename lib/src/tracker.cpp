@@ -61,6 +61,7 @@ struct Slot {
     EdgeRingTracker edge;     // the occlusion-robust edge kernel (the fusion)
     int lost_frames = 0;      // consecutive lost frames: how long since it was last seen
     BodyTracker body;         // the queen's surroundings, for frames with the marker hidden
+    ConvMatch body_now;       // where they are in the current frame
     int hidden_frames = 0;    // consecutive frames followed by the body alone
 };
 
@@ -131,8 +132,10 @@ struct Tracker::Impl {
     }
     static constexpr double kSizeTolerance = 0.3;   // marker radius may change by tilt and zoom
     static constexpr double kNearQuality = 0.5;     // partial occlusion halves a reading at most
-    static constexpr double kFarQuality = 0.75;     // a re-acquisition elsewhere must read well
+    static constexpr double kFarQuality = 0.5;      // a re-acquisition elsewhere (it must also
+                                                    // look like a print: acquirable())
     static constexpr double kQualityDecay = 0.98;   // per detection: fog comes and goes slowly
+    static constexpr double kLostQualityDecay = 0.99;  // per lost frame
     static constexpr double kReplaceQuality = 2.0;  // a far better reading replaces a followed one
     static constexpr int kTeleportFrames = 1;       // frames without a detection before a jump
 
@@ -188,6 +191,8 @@ struct Tracker::Impl {
     }
 
     void set_lost(Slot& s) {
+        // The light may change while the marker is away: what it must read like relaxes.
+        s.quality *= kLostQualityDecay;
         s.body.clear();
         s.hidden_frames = 0;
         s.r.state = TrackState::Lost;
@@ -263,7 +268,8 @@ struct Tracker::Impl {
         return m.valid ? m.score : NAN;
     }
 
-    static constexpr double kAcquireAppearance = 0.85;  // appearance to start or move a track
+    static constexpr int kQuickLookPasses = 2;         // thresholds of the look after a local miss
+    static constexpr double kAcquireAppearance = 0.8;  // appearance to start or move a track
     static constexpr double kAcquireRim = 0.15;         // and the sticker's edge on the thorax
     static constexpr double kHoldScore = 0.5;           // kernel score that defers a jump a frame
 
@@ -290,6 +296,18 @@ struct Tracker::Impl {
             if (s.r.state != TrackState::Lost) any_tracked_well = true;
         }
         const bool all_active = std::all_of(slots.begin(), slots.end(), [](const Slot& s) { return s.active; });
+        // Where each held marker's surroundings went since the last frame (body_tracker.h). A
+        // collapse means the view was cut or moved: then the whole frame is searched in earnest.
+        bool scene_changed = false;
+        for (Slot& s : slots) {
+            s.body_now = ConvMatch{};
+            if (p.method != Method::WhyComb || !s.active || s.r.state == TrackState::Lost || !s.body.captured() || img.empty())
+                continue;
+            double px, py;
+            predict(s, px, py);
+            s.body_now = s.body.match(img, px, py, body_shift(std::max(s.conv.shape().a, 2.0)));
+            if (!s.body_now.valid || s.body_now.score < kCutScore) scene_changed = true;
+        }
 
         dets.clear();
         const bool use_detector = p.method != Method::Convolution || !all_active;
@@ -308,7 +326,7 @@ struct Tracker::Impl {
             // holds a position that may be stale.
             if (!full && p.method == Method::WhyComb &&
                 std::any_of(slots.begin(), slots.end(), [&](const Slot& s) { return s.active && near_candidate(s) < 0; })) {
-                detector.detect(img, hints, dets, true);
+                detector.detect(img, hints, dets, true, scene_changed ? p.detector.threshold_attempts : kQuickLookPasses);
             }
         }
         used.assign(dets.size(), 0);
@@ -365,6 +383,8 @@ struct Tracker::Impl {
             for (Slot& s : slots)
                 if (s.active && (!weakest || s.quality < weakest->quality)) weakest = &s;
             if (!weakest || !(quality(dets[k]) > kReplaceQuality * weakest->quality)) continue;
+            // Whole comb cells with a larva in them read like a print of twice the size.
+            if (weakest->r.a > 0 && std::abs(dets[k].outer.a / weakest->r.a - 1.0) > kSizeTolerance) continue;
             used[k] = 1;
             const int index = weakest->r.slot;
             *weakest = Slot{};
@@ -414,8 +434,7 @@ struct Tracker::Impl {
         bool kernel_ok = m.valid && !(fusion && m.score < p.min_correlation);
         // The queen's surroundings where the marker was last seen clearly: they move with her
         // while the marker is hidden, and are replaced when the view is cut.
-        ConvMatch body;
-        if (fusion && !lost && s.body.captured()) body = s.body.match(img, px, py, body_shift(r));
+        const ConvMatch body = s.body_now;
         const bool body_ok = body.valid && body.score >= kBodyScore && s.hidden_frames < kMaxHiddenFrames;
         if (kernel_ok && body.valid && body.score < kCutScore) {
             set_lost(s);  // the kernel holds some edge, but not in the scene it was in

@@ -40,8 +40,10 @@ private:
     double x_ = 0, y_ = 0;           // where the patch was taken (its centre, a whole pixel)
     double frac_x_ = 0, frac_y_ = 0;  // the tracked position's offset from that pixel
     int half_ = 0, step_ = 1;
-    std::vector<float> values_;  // zero-mean patch, row by row
-    double norm_ = 0;            // sqrt(sum of squares) of values_
+    std::vector<float> values_;   // weight times (patch less its weighted mean), row by row
+    std::vector<float> weights_;  // Gaussian weights of the samples
+    double weight_sum_ = 0;
+    double norm_ = 0;             // sqrt(sum of w (t - mean)^2)
 };
 
 }  // namespace whycomb

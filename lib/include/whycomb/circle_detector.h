@@ -63,6 +63,10 @@ public:
     void detect(const ImageView& image, const std::vector<SearchHint>& hints,
                 std::vector<Detection>& out, bool full_frame = true);
     std::vector<Detection> detect(const ImageView& image, const std::vector<SearchHint>& hints = {});
+    // The same with the full-frame sweep cut to at most `max_passes` thresholds (>= 1): a quick
+    // look at the whole frame, for a tracker that only checks whether a marker jumped.
+    void detect(const ImageView& image, const std::vector<SearchHint>& hints, std::vector<Detection>& out,
+                bool full_frame, int max_passes);
 
     // Local search only: around the hint, at its threshold and then the sweep. No full frame.
     bool detect_near(const ImageView& image, const SearchHint& hint, Detection& out);
