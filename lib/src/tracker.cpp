@@ -417,7 +417,11 @@ struct Tracker::Impl {
         const bool lost = s.r.state == TrackState::Lost;
         double half = p.search_window * r;
         double needed = p.min_correlation;
-        if (fusion && p.max_speed > 0) half = std::min(half, p.max_speed * r * (1 + (lost ? 0 : s.lost_frames)) + 2.0);
+        if (fusion && p.max_speed > 0) half = std::min(half, p.max_speed * r + 2.0);
+        // A lost marker may have walked on under the bee: look for its edge a little further
+        // each frame, at half its plausible speed, up to kLostNearRadii.
+        if (fusion && lost && p.max_speed > 0)
+            half = std::min(kLostNearRadii * r, p.max_speed * r * (1 + 0.5 * s.lost_frames) + 2.0);
         if (fusion && lost) needed = std::min(1.0, p.min_correlation + kReacquireMargin);
         ConvMatch m = fusion && s.edge.initialised() ? s.edge.match(img, px, py, half)
                                                      : s.conv.match(img, px, py, half);
@@ -491,9 +495,10 @@ struct Tracker::Impl {
     static constexpr double kAgreeRadii = 0.3;
     static constexpr double kBodyScore = 0.8;       // body match that follows a hidden marker
     static constexpr double kCutScore = 0.5;        // body match below which the scene changed
-    static constexpr int kMaxHiddenFrames = 25;     // longest run followed by the body alone
+    static constexpr int kMaxHiddenFrames = 15;     // longest run followed by the body alone
 
     static constexpr double kReacquireMargin = 0.2;   // extra edge score to resume from lost
+    static constexpr double kLostNearRadii = 4.0;    // widest window at the lost threshold
     static constexpr double kFarWindowRadii = 8.0;    // widest kernel search for a lost marker
     static constexpr double kFarScore = 0.65;         // edge score to re-acquire it far away
 };
