@@ -123,6 +123,8 @@ enum {
     PROP_LOST_AFTER,
     PROP_MIN_CORRELATION,
     PROP_MAX_SPEED,
+    PROP_MIN_APPEARANCE,
+    PROP_MIN_RIM,
     PROP_MAX_RADIUS,
     PROP_THRESHOLD_ATTEMPTS,
     PROP_OVERLAY,
@@ -227,6 +229,12 @@ void gst_whycomb_set_property(GObject* object, guint prop_id, const GValue* valu
             case PROP_MAX_SPEED:
                 p.max_speed = g_value_get_double(value);
                 break;
+            case PROP_MIN_APPEARANCE:
+                p.min_appearance = g_value_get_double(value);
+                break;
+            case PROP_MIN_RIM:
+                p.min_rim_step = g_value_get_double(value);
+                break;
             case PROP_MAX_RADIUS:
                 p.detector.max_radius = g_value_get_double(value);
                 break;
@@ -308,6 +316,12 @@ void gst_whycomb_get_property(GObject* object, guint prop_id, GValue* value, GPa
             break;
         case PROP_MAX_SPEED:
             g_value_set_double(value, p.max_speed);
+            break;
+        case PROP_MIN_APPEARANCE:
+            g_value_set_double(value, p.min_appearance);
+            break;
+        case PROP_MIN_RIM:
+            g_value_set_double(value, p.min_rim_step);
             break;
         case PROP_MAX_RADIUS:
             g_value_set_double(value, p.detector.max_radius);
@@ -726,6 +740,22 @@ void install_properties(GObjectClass* gobject_class) {
             "tracker's window and where a lost marker may be re-acquired, so look-alikes elsewhere "
             "on the comb are not taken for it. 0 = anywhere at once",
             0, 100, d.max_speed, kLive));
+    g_object_class_install_property(
+        gobject_class, PROP_MIN_APPEARANCE,
+        g_param_spec_double(
+            "min-appearance", "Minimum appearance",
+            "Correlation with the ideal print of the read code (-1..1) that a detection needs to "
+            "start a track or to move one beyond the motion gate (after a loss or a cut)",
+            -1, 1, d.min_appearance, kLive));
+    g_object_class_install_property(
+        gobject_class, PROP_MIN_RIM,
+        g_param_spec_double(
+            "min-rim", "Minimum sticker rim",
+            "Step from the sticker's paper to the darker thorax around it, in units of the print's "
+            "contrast, that a detection needs to start or move a track: comb cells that pass every "
+            "other test have none. 0 for markers printed on a larger white sheet (a very clear "
+            "print needs none anyway)",
+            0, 2, d.min_rim_step, kLive));
     g_object_class_install_property(
         gobject_class, PROP_MAX_RADIUS,
         g_param_spec_double(

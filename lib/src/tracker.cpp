@@ -45,6 +45,8 @@ std::string validate(const TrackerParams& p) {
     if (p.lost_after < 0) return "lost_after must be >= 0";
     if (!(p.max_speed >= 0)) return "max_speed must be >= 0";
     if (p.rescan_interval < 0) return "rescan_interval must be >= 0";
+    if (!(p.min_appearance >= -1 && p.min_appearance <= 1)) return "min_appearance must be -1..1";
+    if (!(p.min_rim_step >= 0 && p.min_rim_step <= 2)) return "min_rim_step must be 0..2";
     return {};
 }
 
@@ -56,7 +58,9 @@ struct Slot {
     MarkerResult r;           // last result
     double vx = 0, vy = 0;    // velocity, px per frame
     int threshold = -1;
-    double quality = 0;       // how clearly the marker itself reads (quality()), slowly decaying max
+    double quality = 0;       // how clearly the marker itself reads (quality()), slowly decaying max,
+                              // relaxed while the marker is lost (the light may change meanwhile)
+    double peak_quality = 0;  // the same, not relaxed: what a replacement must beat
     ConvTracker conv;         // the paper's intensity kernel (the convolution baseline)
     EdgeRingTracker edge;     // the occlusion-robust edge kernel (the fusion)
     int lost_frames = 0;      // consecutive lost frames: how long since it was last seen
@@ -160,6 +164,7 @@ struct Tracker::Impl {
         // How the marker reads under the current light: fog changes it slowly, partial
         // occlusion lowers single readings, so keep a slowly decaying maximum.
         s.quality = std::max(quality(d), kQualityDecay * s.quality);
+        s.peak_quality = std::max(quality(d), kQualityDecay * s.peak_quality);
         s.lost_frames = 0;
         update_velocity(s, had_position, px, py);
         // Each accepted detection re-initialises the convolution kernel (paper Fig. 7); the
@@ -213,7 +218,8 @@ struct Tracker::Impl {
     // Whether a detection may start or move a track on its own: it must look like the print
     // (appearance.h), not only pass the segment and code tests a look-alike may pass.
     bool acquirable(const Detection& d) const {
-        return d.appearance >= kAcquireAppearance && d.rim_step >= kAcquireRim;
+        if (!(d.appearance >= p.min_appearance)) return false;
+        return d.rim_step >= p.min_rim_step || d.appearance >= kClearPrint;
     }
 
     // The nearest detection within the slot's motion gate that can be its marker, or -1. Right
@@ -269,8 +275,7 @@ struct Tracker::Impl {
     }
 
     static constexpr int kQuickLookPasses = 2;         // thresholds of the look after a local miss
-    static constexpr double kAcquireAppearance = 0.8;  // appearance to start or move a track
-    static constexpr double kAcquireRim = 0.15;         // and the sticker's edge on the thorax
+    static constexpr double kClearPrint = 0.95;          // appearance that needs no sticker rim
     static constexpr double kHoldScore = 0.5;           // kernel score that defers a jump a frame
 
     const FrameResult& process(const ImageView& img) {
@@ -381,10 +386,10 @@ struct Tracker::Impl {
             if (p.method == Method::WhyComb && !acquirable(dets[k])) continue;
             Slot* weakest = nullptr;
             for (Slot& s : slots)
-                if (s.active && (!weakest || s.quality < weakest->quality)) weakest = &s;
-            if (!weakest || !(quality(dets[k]) > kReplaceQuality * weakest->quality)) continue;
-            // Whole comb cells with a larva in them read like a print of twice the size.
-            if (weakest->r.a > 0 && std::abs(dets[k].outer.a / weakest->r.a - 1.0) > kSizeTolerance) continue;
+                if (s.active && (!weakest || s.peak_quality < weakest->peak_quality)) weakest = &s;
+            // Against the best the slot's marker ever read (not what it must read after a loss):
+            // a comb cell does not replace a marker that went missing for a while.
+            if (!weakest || !(quality(dets[k]) > kReplaceQuality * weakest->peak_quality)) continue;
             used[k] = 1;
             const int index = weakest->r.slot;
             *weakest = Slot{};

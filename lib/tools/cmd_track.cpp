@@ -32,10 +32,14 @@ void usage(std::FILE* f) {
                  "  --lost-after N        frames tracked without a detection before `lost` (default %d)\n"
                  "  --max-speed V         fastest motion of a hidden marker, radii per frame (default %.2f)\n"
                  "  --rescan-interval N   full-frame search every N frames while tracking (default %d, 0 = never)\n"
+                 "  --min-appearance A    correlation with the ideal print to start or move a track (default %.2f)\n"
+                 "  --min-rim S           sticker-to-thorax step to start or move a track (default %.2f;\n"
+                 "                        0 for markers printed on a white sheet)\n"
                  "  --quiet               no progress bar\n\n"
                  "detector options:\n%s",
                  track_csv_header(), TrackerParams{}.search_window, TrackerParams{}.min_correlation,
                  TrackerParams{}.lost_after, TrackerParams{}.max_speed, TrackerParams{}.rescan_interval,
+                 TrackerParams{}.min_appearance, TrackerParams{}.min_rim_step,
                  detector_option_help().c_str());
 }
 

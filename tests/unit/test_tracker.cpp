@@ -2,11 +2,13 @@
 #include "render_helpers.h"
 
 #include "whycomb/conv_tracker.h"
+#include "whycomb/synth_hive.h"
 #include "whycomb/tracker.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 using namespace whycomb;
@@ -219,4 +221,128 @@ TEST(Tracker, RefusesInvalidParameters) {
     p = TrackerParams{};
     p.max_markers = 0;
     EXPECT_THROW(t.set_params(p), std::invalid_argument);
+}
+
+namespace {
+
+// A plain textured frame: the view after a cut, without the marker.
+Image8 without_marker(std::mt19937& rng, const Canvas& bg) {
+    Canvas c = bg;
+    gaussian_blur(c, 0.7);
+    add_noise(c, 3, rng);
+    return to_image8(c);
+}
+
+}  // namespace
+
+TEST(Tracker, ACutToAViewWithoutTheMarkerIsLostAtOnce) {
+    std::mt19937 rng(31);
+    const Canvas here = textured(200, 160, rng), elsewhere = textured(200, 160, rng);
+    Tracker tracker;
+    double x = 70, y = 80;
+    for (int i = 0; i < 5; ++i) {
+        const Frame f = render(rng, here, x += 1.0, y, 0, 0);
+        const FrameResult& r = tracker.process(f.image.view());
+        ASSERT_EQ(r.markers.size(), 1u);
+        EXPECT_EQ(r.markers[0].state, TrackState::Detected) << i;
+    }
+    // The kernel would find some edge at the old place in any texture; the queen's
+    // surroundings are gone, so nothing is reported.
+    for (int i = 0; i < 6; ++i) {
+        const Image8 img = without_marker(rng, elsewhere);
+        const FrameResult& r = tracker.process(img.view());
+        ASSERT_EQ(r.markers.size(), 1u);
+        EXPECT_EQ(r.markers[0].state, TrackState::Lost) << "frame " << i << " after the cut";
+    }
+}
+
+TEST(Tracker, ACutToAnotherPlaceJumpsToTheMarkerInTheFirstFrame) {
+    std::mt19937 rng(32);
+    const Canvas here = textured(220, 170, rng), elsewhere = textured(220, 170, rng);
+    Tracker tracker;
+    for (int i = 0; i < 5; ++i) {
+        const Frame f = render(rng, here, 60.0 + i, 70.0, 0, 0);
+        EXPECT_EQ(tracker.process(f.image.view()).markers.at(0).state, TrackState::Detected) << i;
+    }
+    for (int i = 0; i < 3; ++i) {
+        const Frame f = render(rng, elsewhere, 150.0 + i, 110.0, 0, 0);
+        const MarkerResult m = tracker.process(f.image.view()).markers.at(0);
+        EXPECT_EQ(m.state, TrackState::Detected) << "frame " << i << " after the cut";
+        EXPECT_LT(std::hypot(m.x - f.x, m.y - f.y), 0.5) << i;
+    }
+}
+
+TEST(Tracker, FollowsTheQueensBodyWhileAWorkerHidesTheWholeMarker) {
+    std::mt19937 rng(33);
+    const Canvas comb = textured(240, 200, rng);
+    // The queen: a textured body under the marker that moves with it, over the static comb.
+    Canvas queen(120, 120, 80);
+    add_noise(queen, 50, rng);
+    gaussian_blur(queen, 1.5);
+    Tracker tracker;
+    auto frame = [&](int x, int y, double bee_offset, double bee_length) {
+        Canvas c = comb;
+        for (int j = 0; j < queen.height; ++j)
+            for (int i = 0; i < queen.width; ++i)
+                if (std::hypot(i - 60.0, j - 60.0) < 45) c.at(x - 60 + i, y - 60 + j) = queen.at(i, j);
+        MarkerPose pose;
+        pose.x = x;
+        pose.y = y;
+        pose.radius = 11;
+        pose.angle = 0.3;
+        draw_marker(c, pose, MarkerLook{}, 3);
+        if (bee_length > 0) draw_bee(c, x + bee_offset, y, bee_length, 0.45 * bee_length, 0.2);
+        gaussian_blur(c, 0.7);
+        add_noise(c, 3, rng);
+        return to_image8(c);
+    };
+    int x = 90, y = 100;
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(tracker.process(frame(++x, y, 0, 0).view()).markers.at(0).state, TrackState::Detected);
+    // A worker crawls onto her marker and stays on it while she walks on, 1 px per frame.
+    for (double offset : {30.0, 20.0, 12.0, 6.0}) {
+        const MarkerResult m = tracker.process(frame(++x, y, offset, 60).view()).markers.at(0);
+        EXPECT_NE(m.state, TrackState::Lost) << "bee at " << offset;
+        EXPECT_LT(std::hypot(m.x - x, m.y - y), 2.0) << "bee at " << offset;
+    }
+    for (int i = 0; i < 10; ++i) {
+        const MarkerResult m = tracker.process(frame(++x, y, 0, 60).view()).markers.at(0);
+        EXPECT_EQ(m.state, TrackState::Tracked) << "hidden frame " << i;
+        // Within the evaluation's 7-px threshold; the body lags a walking queen a little.
+        EXPECT_LT(std::hypot(m.x - x, m.y - y), 5.0) << "hidden frame " << i;
+        EXPECT_LT(m.confidence, 0.5) << "a position from the body alone is a weak one";
+    }
+    const MarkerResult back = tracker.process(frame(++x, y, 0, 0).view()).markers.at(0);
+    EXPECT_EQ(back.state, TrackState::Detected);
+    EXPECT_LT(std::hypot(back.x - x, back.y - y), 0.3);
+}
+
+// Comb cells and debris that pass every detector test (a 2-bit code has a single ID: its
+// "teeth" are only which half of the annulus is brighter) must not start a track: they lack
+// the printed marker's appearance and the sticker's edge (appearance.h). A hive sequence whose
+// queen carries no marker, through the infrared optics of the falsepos preset.
+TEST(Tracker, LookAlikesInAHiveWithoutTheMarkerDoNotStartATrack) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::FalsePos);
+    cfg.width = 800;
+    cfg.height = 600;
+    cfg.frames = 60;
+    cfg.seed = 7;
+    cfg.scenario.no_marker = 1.0;
+    synth::HiveSequence hive(cfg);
+    // Set up for the hive's 22-px marker: max-radius at 1.5 times its radius keeps out whole cells
+    // with a larva (twice the marker, docs/element.md); the look-alikes of its size remain.
+    TrackerParams whycomb;
+    whycomb.detector.max_radius = 16;
+    TrackerParams whycode = whycomb;
+    whycode.method = Method::WhyCode;
+    Tracker detector_only(whycode), fusion(whycomb);
+    int detector_reports = 0, fusion_reports = 0;
+    for (int f = 0; f < cfg.frames; ++f) {
+        const Image8 img = hive.render(f);
+        for (const MarkerResult& m : detector_only.process(img.view()).markers) detector_reports += m.state != TrackState::Lost;
+        for (const MarkerResult& m : fusion.process(img.view()).markers) fusion_reports += m.state != TrackState::Lost;
+    }
+    std::printf("marker-free hive, %d frames: detector alone reports in %d, the fusion in %d\n", cfg.frames,
+                detector_reports, fusion_reports);
+    EXPECT_GE(detector_reports, 3) << "the hive must hold look-alikes for this test to mean anything";
+    EXPECT_EQ(fusion_reports, 0);
 }

@@ -66,6 +66,15 @@ struct TrackerParams {
     // that started on a look-alike gives way to a marker that reads far better. 0 = never
     // (tracking then costs only local searches; a full search costs one pass over the frame).
     int rescan_interval = 25;
+    // What a detection must look like to start a track, or to move one beyond the motion gate
+    // (after a loss, a cut or a camera move), where a look-alike is likelier than the marker
+    // (appearance.h). min_appearance: correlation with the ideal print of the read code.
+    // min_rim_step: the step from the sticker's paper to the queen's darker thorax, in units of
+    // the print's contrast; comb cells that pass every other test give none. A marker seen
+    // very clearly (appearance >= 0.95, e.g. printed on a larger white sheet) needs no rim;
+    // 0 turns the rim test off. Detections next to a held marker need neither.
+    double min_appearance = 0.8;
+    double min_rim_step = 0.15;
 };
 // Empty when valid, else what is wrong.
 std::string validate(const TrackerParams& params);
