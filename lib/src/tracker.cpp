@@ -138,6 +138,7 @@ struct Tracker::Impl {
     static constexpr double kNearQuality = 0.5;     // partial occlusion halves a reading at most
     static constexpr double kFarQuality = 0.5;      // a re-acquisition elsewhere (it must also
                                                     // look like a print: acquirable())
+    static constexpr double kFarQualityDetectorOnly = 0.75;  // whycode: no appearance test
     static constexpr double kQualityDecay = 0.98;   // per detection: fog comes and goes slowly
     static constexpr double kLostQualityDecay = 0.99;  // per lost frame
     static constexpr double kReplaceQuality = 2.0;  // a far better reading replaces a followed one
@@ -197,7 +198,7 @@ struct Tracker::Impl {
 
     void set_lost(Slot& s) {
         // The light may change while the marker is away: what it must read like relaxes.
-        s.quality *= kLostQualityDecay;
+        if (p.method == Method::WhyComb) s.quality *= kLostQualityDecay;
         s.body.clear();
         s.hidden_frames = 0;
         s.r.state = TrackState::Lost;
@@ -217,6 +218,8 @@ struct Tracker::Impl {
 
     // Whether a detection may start or move a track on its own: it must look like the print
     // (appearance.h), not only pass the segment and code tests a look-alike may pass.
+    double far_quality() const { return p.method == Method::WhyComb ? kFarQuality : kFarQualityDetectorOnly; }
+
     bool acquirable(const Detection& d) const {
         if (!(d.appearance >= p.min_appearance)) return false;
         return d.rim_step >= p.min_rim_step || d.appearance >= kClearPrint;
@@ -238,7 +241,7 @@ struct Tracker::Impl {
             const double d = std::hypot(dets[k].x - px, dets[k].y - py);
             if (d > gate || d >= best_d) continue;
             const bool close = d <= near;
-            if (!same_marker(s, dets[k], close ? kNearQuality : kFarQuality)) continue;
+            if (!same_marker(s, dets[k], close ? kNearQuality : far_quality())) continue;
             if (!close && p.method == Method::WhyComb && !acquirable(dets[k])) continue;
             best_d = d;
             best = static_cast<int>(k);
@@ -256,7 +259,7 @@ struct Tracker::Impl {
         for (std::size_t k = 0; k < dets.size(); ++k) {
             if (used[k] || !id_acceptable(dets[k].id)) continue;
             if (std::hypot(dets[k].x - px, dets[k].y - py) <= gate) continue;
-            if (!same_marker(s, dets[k], kFarQuality)) continue;
+            if (!same_marker(s, dets[k], far_quality())) continue;
             if (p.method == Method::WhyComb && !acquirable(dets[k])) continue;
             const double q = quality(dets[k]);
             if (q > best_q) { best_q = q; best = static_cast<int>(k); }
