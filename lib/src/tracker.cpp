@@ -67,6 +67,7 @@ struct Slot {
     BodyTracker body;         // the queen's surroundings, for frames with the marker hidden
     ConvMatch body_now;       // where they are in the current frame
     int hidden_frames = 0;    // consecutive frames followed by the body alone
+    bool cut = false;         // lost because the view around it changed (a cut, a camera move)
 };
 
 }  // namespace
@@ -178,6 +179,7 @@ struct Tracker::Impl {
             s.edge.init(at, img);
         }
         s.hidden_frames = 0;
+        s.cut = false;
         capture_body(s, img);
     }
 
@@ -199,7 +201,7 @@ struct Tracker::Impl {
     void set_lost(Slot& s) {
         // The light may change while the marker is away: what it must read like relaxes.
         if (p.method == Method::WhyComb) s.quality *= kLostQualityDecay;
-        s.body.clear();
+        // The body patch is kept: it tells whether a faint edge found later is the queen's.
         s.hidden_frames = 0;
         s.r.state = TrackState::Lost;
         s.r.confidence = 0;
@@ -423,6 +425,12 @@ struct Tracker::Impl {
         // marker is taken back by the kernel only close to where it vanished and on clear
         // evidence; further away only the detector, which reads its code, re-acquires it.
         const bool lost = s.r.state == TrackState::Lost;
+        // After a cut the old position says nothing: only the detector, which checks the print,
+        // takes the marker back.
+        if (fusion && lost && s.cut) {
+            set_lost(s);
+            return;
+        }
         double half = p.search_window * r;
         double needed = p.min_correlation;
         if (fusion && p.max_speed > 0) half = std::min(half, p.max_speed * r + 2.0);
@@ -430,10 +438,14 @@ struct Tracker::Impl {
         // each frame, at half its plausible speed, up to kLostNearRadii.
         if (fusion && lost && p.max_speed > 0)
             half = std::min(kLostNearRadii * r, p.max_speed * r * (1 + 0.5 * s.lost_frames) + 2.0);
-        if (fusion && lost) needed = std::min(1.0, p.min_correlation + kReacquireMargin);
+        if (fusion && lost) needed = std::min(1.0, p.min_correlation + kFaintReacquireMargin);
         ConvMatch m = fusion && s.edge.initialised() ? s.edge.match(img, px, py, half)
                                                      : s.conv.match(img, px, py, half);
         if (m.valid && fusion && m.score < needed) m.valid = false;
+        // A faint edge where a lost marker may be now counts only amid the queen's surroundings.
+        if (m.valid && fusion && lost && m.score < p.min_correlation + kReacquireMargin &&
+            !(s.body.captured() && s.body.match(img, m.x, m.y, 2).score >= kQueenAround))
+            m.valid = false;
         if (fusion && lost && !m.valid && p.max_speed > 0 && s.edge.initialised()) {
             // It may have walked on while hidden: look where it could be now, and take only a
             // clearly visible marker (most of its edge and rim seen).
@@ -448,8 +460,10 @@ struct Tracker::Impl {
         // while the marker is hidden, and are replaced when the view is cut.
         const ConvMatch body = s.body_now;
         const bool body_ok = body.valid && body.score >= kBodyScore && s.hidden_frames < kMaxHiddenFrames;
-        if (kernel_ok && body.valid && body.score < kCutScore) {
-            set_lost(s);  // the kernel holds some edge, but not in the scene it was in
+        if (body.valid && body.score < kCutScore) {
+            set_lost(s);  // the kernel may hold some edge, but not in the scene it was in
+            s.cut = true;
+            s.body.clear();
             return;
         }
         // A faint edge match that strays from where the body says the queen is has latched
@@ -505,7 +519,9 @@ struct Tracker::Impl {
     static constexpr double kCutScore = 0.5;        // body match below which the scene changed
     static constexpr int kMaxHiddenFrames = 15;     // longest run followed by the body alone
 
-    static constexpr double kReacquireMargin = 0.2;   // extra edge score to resume from lost
+    static constexpr double kReacquireMargin = 0.2;   // extra edge score to resume from lost ...
+    static constexpr double kFaintReacquireMargin = 0.1;  // ... or this much amid the queen's body
+    static constexpr double kQueenAround = 0.3;       // body match that says the queen is still there
     static constexpr double kLostNearRadii = 4.0;    // widest window at the lost threshold
     static constexpr double kFarWindowRadii = 8.0;    // widest kernel search for a lost marker
     static constexpr double kFarScore = 0.65;         // edge score to re-acquire it far away
