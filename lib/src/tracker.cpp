@@ -65,7 +65,8 @@ struct Slot {
     EdgeRingTracker edge;     // the occlusion-robust edge kernel (the fusion)
     int lost_frames = 0;      // consecutive lost frames: how long since it was last seen
     BodyTracker body;         // the queen's surroundings, for frames with the marker hidden
-    ConvMatch body_now;       // where they are in the current frame
+    ConvMatch body_now;       // where they are in the current frame (once body_checked)
+    bool body_checked = false;
     int hidden_frames = 0;    // consecutive frames followed by the body alone
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
 };
@@ -306,18 +307,7 @@ struct Tracker::Impl {
             if (s.r.state != TrackState::Lost) any_tracked_well = true;
         }
         const bool all_active = std::all_of(slots.begin(), slots.end(), [](const Slot& s) { return s.active; });
-        // Where each held marker's surroundings went since the last frame (body_tracker.h). A
-        // collapse means the view was cut or moved: then the whole frame is searched in earnest.
-        bool scene_changed = false;
-        for (Slot& s : slots) {
-            s.body_now = ConvMatch{};
-            if (p.method != Method::WhyComb || !s.active || s.r.state == TrackState::Lost || !s.body.captured() || img.empty())
-                continue;
-            double px, py;
-            predict(s, px, py);
-            s.body_now = s.body.match(img, px, py, body_shift(std::max(s.conv.shape().a, 2.0)));
-            if (!s.body_now.valid || s.body_now.score < kCutScore) scene_changed = true;
-        }
+        for (Slot& s : slots) s.body_checked = false;
 
         dets.clear();
         const bool use_detector = p.method != Method::Convolution || !all_active;
@@ -334,10 +324,17 @@ struct Tracker::Impl {
             // The local search found nothing for a followed marker: it is hidden, or the view was
             // cut or moved and the marker is elsewhere. Look at the whole frame before the kernel
             // holds a position that may be stale.
-            if (!full && p.method == Method::WhyComb &&
-                std::any_of(slots.begin(), slots.end(), [&](const Slot& s) { return s.active && near_candidate(s) < 0; })) {
-                detector.detect(img, hints, dets, true, scene_changed ? p.detector.threshold_attempts : kQuickLookPasses);
+            // A collapse of the queen's surroundings (body_tracker.h) means the view was cut or
+            // moved: then the whole frame is searched in earnest.
+            bool missed = false, scene_changed = false;
+            for (Slot& s : slots) {
+                if (!s.active || near_candidate(s) >= 0) continue;
+                missed = true;
+                const ConvMatch& b = body_match(s, img);
+                if (s.body.captured() && !(b.valid && b.score >= kCutScore)) scene_changed = true;
             }
+            if (!full && p.method == Method::WhyComb && missed)
+                detector.detect(img, hints, dets, true, scene_changed ? p.detector.threshold_attempts : kQuickLookPasses);
         }
         used.assign(dets.size(), 0);
 
@@ -458,7 +455,7 @@ struct Tracker::Impl {
         bool kernel_ok = m.valid && !(fusion && m.score < p.min_correlation);
         // The queen's surroundings where the marker was last seen clearly: they move with her
         // while the marker is hidden, and are replaced when the view is cut.
-        const ConvMatch body = s.body_now;
+        const ConvMatch body = body_match(s, img);
         const bool body_ok = body.valid && body.score >= kBodyScore && s.hidden_frames < kMaxHiddenFrames;
         if (body.valid && body.score < kCutScore) {
             set_lost(s);  // the kernel may hold some edge, but not in the scene it was in
@@ -494,6 +491,22 @@ struct Tracker::Impl {
         s.lost_frames = 0;
         update_velocity(s, had_position, px0, py0);
         if (m.score >= kAnchorKernel) capture_body(s, img);
+    }
+
+    // Where a held marker's surroundings went since the last frame: computed once per frame,
+    // and only when the marker was not found right where it was expected.
+    const ConvMatch& body_match(Slot& s, const ImageView& img) const {
+        if (!s.body_checked) {
+            s.body_checked = true;
+            s.body_now = ConvMatch{};
+            if (p.method == Method::WhyComb && s.active && s.r.state != TrackState::Lost && s.body.captured() &&
+                !img.empty()) {
+                double px, py;
+                predict(s, px, py);
+                s.body_now = s.body.match(img, px, py, body_shift(std::max(s.conv.shape().a, 2.0)));
+            }
+        }
+        return s.body_now;
     }
 
     // The body patch: five marker radii around the marker (thorax, abdomen, the court's heads),

@@ -2,6 +2,8 @@
 // the convolution kernels (ours, and OpenCV's FFT-backed matchTemplate on the same window for
 // comparison), the detector's local search from the last position, and a full-frame search.
 // Usage: tracker_speed [width height]   (prints a markdown table; docs/evaluation.md)
+#include "whycomb/appearance.h"
+#include "whycomb/body_tracker.h"
 #include "whycomb/circle_detector.h"
 #include "whycomb/conv_tracker.h"
 #include "whycomb/edge_tracker.h"
@@ -82,6 +84,15 @@ int main(int argc, char** argv) {
                 time_ms([&] { cv::matchTemplate(frame(search), templ, result, cv::TM_CCOEFF_NORMED); }, 200));
     std::printf("| edge-ring kernel, 2-px grid + climb + parabola (ours, the fusion's) | %.3f | |\n",
                 time_ms([&] { edge.match(view, d.x + 1, d.y - 1, half); }, 200));
+    // The queen-body patch of the fusion: 5 radii, every R/4 px, +-7 px (max-speed 0.5 R + 2).
+    BodyTracker body;
+    body.capture(view, d.x, d.y, static_cast<int>(std::ceil(5 * d.outer.a)),
+                 std::max(1, static_cast<int>(std::lround(d.outer.a / 4))));
+    const int shift = static_cast<int>(std::ceil(0.5 * d.outer.a + 2));
+    std::printf("| queen-body patch, weighted ZNCC, %d px shifts (ours, the fusion's) | %.3f | |\n", shift,
+                time_ms([&] { body.match(view, d.x + 1, d.y - 1, shift); }, 200));
+    std::printf("| appearance and rim of one detection (ours, acquisition test) | %.4f | |\n",
+                time_ms([&] { appearance_match(view, at, d.angle, MarkerFamily::WhyCode, 2, 1); }, 2000));
     const double near_ms = time_ms([&] { det.detect(view, {hint}, out, false); }, 200);
     std::printf("| detector from the last position | %.3f | %lld |\n", near_ms,
                 static_cast<long long>(det.stats().pixels_classified));
