@@ -85,6 +85,8 @@ struct CircleDetector::Impl {
         ++stats.passes;
     }
 
+    static constexpr int kBrightSeedReach = 3;  // px
+
     double max_radius() const {
         return p.max_radius > 0 ? p.max_radius : 0.5 * std::max(W, H);
     }
@@ -200,7 +202,9 @@ struct CircleDetector::Impl {
 
     // On small blurred markers the ring's centroid can miss the few bright core pixels (the code
     // teeth pull it sideways); take the brightest unlabelled pixel within a quarter of the ring's
-    // size instead.
+    // size instead, but no further than a few pixels: a large dark region of the comb would
+    // otherwise seed its centre in a nearby marker's white core and take it from the marker's own
+    // ring (large markers' centroids fall well inside their cores anyway).
     template <class Pixel>
     bool bright_seed(const ImageViewT<Pixel>& img, int thr, const Segment& o, int& sx, int& sy) {
         auto bright_free = [&](int x, int y) {
@@ -208,7 +212,7 @@ struct CircleDetector::Impl {
         };
         ++stats.pixels_classified;
         if (bright_free(sx, sy)) return true;
-        const int r = std::max(1, std::min(o.width(), o.height()) / 8);
+        const int r = std::clamp(std::min(o.width(), o.height()) / 8, 1, kBrightSeedReach);
         int best = -1, bx = sx, by = sy;
         for (int y = std::max(o.min_y + 1, sy - r); y <= std::min(o.max_y - 1, sy + r); ++y)
             for (int x = std::max(o.min_x + 1, sx - r); x <= std::min(o.max_x - 1, sx + r); ++x) {
@@ -256,7 +260,14 @@ struct CircleDetector::Impl {
         const Fill<Pixel> centre =
             fill(img, sx, sy, false, thr, inside, 2.0 * o.m.n / expected_ratio + 16, true);
         const Segment& in = centre.seg;
+        // A rejected candidate gives its centre back: the bright pixels it filled may be the
+        // white core of a marker whose own ring comes later in the scan (a large dark region of
+        // the comb around a marker can seed its centre there).
         auto reject = [&](std::int64_t& counter) {
+            for (std::size_t k = runs_mark; k < runs.size(); ++k) {
+                std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(runs[k].y) * W;
+                std::fill(lrow + runs[k].x0, lrow + runs[k].x1 + 1, std::uint16_t{0});
+            }
             runs.resize(runs_mark);
             ++counter;
             return false;
@@ -287,7 +298,6 @@ struct CircleDetector::Impl {
         } else if (e.a < p.min_radius) {
             return reject(stats.rejected_radius);
         }
-        runs.resize(runs_mark);
 
         const double mean_dark = ring.value_sum / o.m.n;
         const double mean_bright = centre.value_sum / in.m.n;
@@ -295,8 +305,7 @@ struct CircleDetector::Impl {
         stats.pixels_classified += 65;
         if (profile.core_bright < p.min_profile || profile.ring_dark < p.min_profile ||
             !(profile.edge_rms <= p.edge_rms_abs + p.edge_rms_px / e.a)) {  // NaN: no paper around it
-            ++stats.rejected_profile;
-            return false;
+            return reject(stats.rejected_profile);
         }
 
         out = Detection{};
@@ -321,22 +330,19 @@ struct CircleDetector::Impl {
             centred.y = out.y;
             const CodeReading cr = reader.read(any, centred, mean_dark, mean_bright);
             if (p.require_code && cr.id == 0) {
-                ++stats.rejected_code;
-                return false;
+                return reject(stats.rejected_code);
             }
             out.code_residual =
                 std::hypot(in.m.cx() - e.x - cr.centre_dx, in.m.cy() - e.y - cr.centre_dy) / e.a;
             if (p.require_code &&
                 out.code_residual * e.a > p.code_residual_abs_px + p.code_residual_ratio * e.a) {
-                ++stats.rejected_code;
-                return false;
+                return reject(stats.rejected_code);
             }
             out.code_purity = cr.purity;
             if (p.require_code && (cr.purity < required_purity(p, e.b) ||
                                    (p.bits <= 3 && cr.purity < p.weak_code_purity &&
                                     cr.confidence < p.weak_code_confidence))) {
-                ++stats.rejected_code;
-                return false;
+                return reject(stats.rejected_code);
             }
             out.id = p.decode_id ? cr.id : 0;
             out.angle = cr.angle;
@@ -358,6 +364,7 @@ struct CircleDetector::Impl {
             out.teeth_appearance = a.teeth;
             out.rim_step = a.rim;
         }
+        runs.resize(runs_mark);  // the marker keeps its centre
         ++stats.accepted;
         return true;
     }

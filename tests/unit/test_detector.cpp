@@ -281,3 +281,27 @@ TEST(Detector, FindsLegacyWhyConMarkers) {
     CircleDetector whycode;
     EXPECT_TRUE(whycode.detect(img.view()).empty());
 }
+
+// A large dark region of the comb around a marker is examined first (it comes first in the scan)
+// and seeds its own centre fill in the marker's white core. Rejected, it must give the core back:
+// the marker's ring, examined later, needs it.
+TEST(Detector, ALargeDarkRegionAroundAMarkerDoesNotTakeItsCentre) {
+    Canvas c(200, 200, 150);
+    for (int y = 0; y < c.height; ++y)
+        for (int x = 0; x < c.width; ++x) {
+            const double r = std::hypot(x - 100.0, y - 100.0), a = std::atan2(y - 100.0, x - 100.0);
+            if (r >= 20 && r <= 60 && std::abs(a - M_PI / 2) > 0.3) c.at(x, y) = 60;  // open at the bottom
+        }
+    MarkerPose pose;
+    pose.x = 100.2;
+    pose.y = 99.7;
+    pose.radius = 11;
+    pose.angle = 0.4;
+    draw_marker(c, pose, MarkerLook{}, 5);
+    gaussian_blur(c, 0.8);
+    const Image8 img = to_image8(c);
+    CircleDetector det;
+    const std::vector<Detection> d = det.detect(img.view());
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_LT(std::hypot(d[0].x - pose.x, d[0].y - pose.y), 0.2);
+}
