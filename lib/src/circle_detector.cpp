@@ -347,7 +347,8 @@ struct CircleDetector::Impl {
             out.id = p.decode_id ? cr.id : 0;
             out.angle = cr.angle;
             out.id_confidence = cr.confidence;
-            if (cr.id != 0) {
+            out.appearance = out.teeth_appearance = out.rim_step = NAN;
+            if (cr.id != 0 && p.measure_appearance) {
                 const Appearance a =
                     appearance_match(any, centred, cr.angle, p.family, p.bits, reader.necklace().word(cr.id));
                 out.appearance = a.print;
@@ -356,13 +357,16 @@ struct CircleDetector::Impl {
             }
         } else {
             out.angle = e.axis_angle;
-            Ellipse centred = e;
-            centred.x = out.x;
-            centred.y = out.y;
-            const Appearance a = appearance_match(any, centred, out.angle, p.family, p.bits, 0);
-            out.appearance = a.print;
-            out.teeth_appearance = a.teeth;
-            out.rim_step = a.rim;
+            out.appearance = out.teeth_appearance = out.rim_step = NAN;
+            if (p.measure_appearance) {
+                Ellipse centred = e;
+                centred.x = out.x;
+                centred.y = out.y;
+                const Appearance a = appearance_match(any, centred, out.angle, p.family, p.bits, 0);
+                out.appearance = a.print;
+                out.teeth_appearance = a.teeth;
+                out.rim_step = a.rim;
+            }
         }
         runs.resize(runs_mark);  // the marker keeps its centre
         ++stats.accepted;

@@ -1,8 +1,10 @@
 #include "whycomb/tracker.h"
 
+#include "whycomb/appearance.h"
 #include "whycomb/body_tracker.h"
 #include "whycomb/conv_tracker.h"
 #include "whycomb/edge_tracker.h"
+#include "whycomb/necklace.h"
 
 #include <algorithm>
 #include <cmath>
@@ -76,15 +78,18 @@ struct Slot {
 struct Tracker::Impl {
     TrackerParams p;
     CircleDetector detector;
+    Necklace necklace{2};                  // the ID table, for the appearance of read codes
+    const ImageView* frame_image = nullptr;  // the frame being processed
     std::vector<Slot> slots;
     FrameResult result;
     std::uint64_t frame = 0;
     int width = 0, height = 0;
     std::vector<SearchHint> hints;
-    std::vector<Detection> dets;
+    mutable std::vector<Detection> dets;  // this frame's; their appearance is measured on demand
     std::vector<char> used;
 
-    explicit Impl(const TrackerParams& params) : p(checked(params)), detector(detector_params(p)) {
+    explicit Impl(const TrackerParams& params)
+        : p(checked(params)), detector(detector_params(p)), necklace(p.detector.bits, p.detector.min_hamming) {
         slots.resize(static_cast<std::size_t>(p.max_markers));
     }
 
@@ -99,6 +104,8 @@ struct Tracker::Impl {
         // A few candidates beyond the followed markers, so that look-alikes found first in the
         // scan do not hide the marker: association picks among them.
         d.max_markers = std::max(d.max_markers, p.max_markers + kSpareCandidates);
+        // Without the IDs in the detections the tracker cannot draw the read code's print.
+        if (!d.decode_id) d.measure_appearance = true;
         return d;
     }
 
@@ -117,6 +124,7 @@ struct Tracker::Impl {
                                   params.target_id != p.target_id;
         p = params;
         detector.set_params(detector_params(p));
+        necklace = Necklace(p.detector.bits, p.detector.min_hamming);
         if (incompatible) {
             slots.assign(static_cast<std::size_t>(p.max_markers), Slot{});
         }
@@ -223,9 +231,25 @@ struct Tracker::Impl {
     // (appearance.h), not only pass the segment and code tests a look-alike may pass.
     double far_quality() const { return p.method == Method::WhyComb ? kFarQuality : kFarQualityDetectorOnly; }
 
-    bool acquirable(const Detection& d) const {
+    bool acquirable(std::size_t k) const {
+        Detection& d = dets[k];
+        if (std::isnan(d.appearance) && frame_image) measure_appearance(d, *frame_image);
         if (!(d.appearance >= p.min_appearance)) return false;
         return d.rim_step >= p.min_rim_step || d.appearance >= kClearPrint;
+    }
+
+    // Appearance and rim of a detection (appearance.h), when the detector left them out.
+    void measure_appearance(Detection& d, const ImageView& img) const {
+        Ellipse centred = d.outer;
+        centred.x = d.x;
+        centred.y = d.y;
+        const bool coded = p.detector.family == MarkerFamily::WhyCode;
+        if (coded && d.id == 0) return;
+        const Appearance a = appearance_match(img, centred, d.angle, p.detector.family, p.detector.bits,
+                                              coded ? necklace.word(d.id) : 0u);
+        d.appearance = a.print;
+        d.teeth_appearance = a.teeth;
+        d.rim_step = a.rim;
     }
 
     // The nearest detection within the slot's motion gate that can be its marker, or -1. Right
@@ -245,7 +269,7 @@ struct Tracker::Impl {
             if (d > gate || d >= best_d) continue;
             const bool close = d <= near;
             if (!same_marker(s, dets[k], close ? kNearQuality : far_quality())) continue;
-            if (!close && p.method == Method::WhyComb && !acquirable(dets[k])) continue;
+            if (!close && p.method == Method::WhyComb && !acquirable(k)) continue;
             best_d = d;
             best = static_cast<int>(k);
         }
@@ -263,7 +287,7 @@ struct Tracker::Impl {
             if (used[k] || !id_acceptable(dets[k].id)) continue;
             if (std::hypot(dets[k].x - px, dets[k].y - py) <= gate) continue;
             if (!same_marker(s, dets[k], far_quality())) continue;
-            if (p.method == Method::WhyComb && !acquirable(dets[k])) continue;
+            if (p.method == Method::WhyComb && !acquirable(k)) continue;
             const double q = quality(dets[k]);
             if (q > best_q) { best_q = q; best = static_cast<int>(k); }
         }
@@ -291,6 +315,7 @@ struct Tracker::Impl {
             height = img.height;
         }
         result.frame = frame++;
+        frame_image = &img;
         result.method = p.method;
         result.markers.clear();
 
@@ -372,7 +397,7 @@ struct Tracker::Impl {
             double best_q = -1;
             for (std::size_t k = 0; k < dets.size(); ++k) {
                 if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
-                if (p.method == Method::WhyComb && !acquirable(dets[k])) continue;
+                if (p.method == Method::WhyComb && !acquirable(k)) continue;
                 const double q = quality(dets[k]);
                 if (q > best_q) { best_q = q; best = static_cast<int>(k); }
             }
@@ -385,7 +410,7 @@ struct Tracker::Impl {
         // keep it: a detection that reads far better than what a slot follows takes the slot.
         for (std::size_t k = 0; k < dets.size(); ++k) {
             if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
-            if (p.method == Method::WhyComb && !acquirable(dets[k])) continue;
+            if (p.method == Method::WhyComb && !acquirable(k)) continue;
             Slot* weakest = nullptr;
             for (Slot& s : slots)
                 if (s.active && (!weakest || s.peak_quality < weakest->peak_quality)) weakest = &s;
@@ -399,6 +424,7 @@ struct Tracker::Impl {
         }
         for (const Slot& s : slots)
             if (s.active) result.markers.push_back(s.r);
+        frame_image = nullptr;
         return result;
     }
 

@@ -86,6 +86,10 @@ struct DetectorParams {
     double weak_code_confidence = 0.7;
     // Replace the binary centroid by an edge-weighted sub-pixel centre. Costs O(marker area).
     bool subpixel_refine = true;
+    // Fill Detection::appearance, teeth_appearance and rim_step (appearance.h, 0.05 ms per
+    // detection). Off: they are NaN; a tracker measures them only for the detections it may
+    // acquire.
+    bool measure_appearance = true;
 
     // Thresholds tried in one frame before giving up (the adaptive sweep of the reference tries
     // one per frame). More recovers faster from lighting changes; each try of a full-frame

@@ -38,6 +38,7 @@ const char* to_string(TrackState s);
 inline DetectorParams tracking_detector_params() {
     DetectorParams d;
     d.threshold_attempts = 6;
+    d.measure_appearance = false;  // the tracker measures it for the detections it may acquire
     return d;
 }
 
