@@ -1,5 +1,7 @@
 #include "whycomb/appearance.h"
 
+#include "bilinear.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -22,18 +24,6 @@ double seen_reflectance(MarkerFamily family, int bits, std::uint32_t word, doubl
     for (int j = -1; j <= 1; ++j)
         for (int i = -1; i <= 1; ++i) sum += marker_reflectance(family, bits, word, u + i * kBlur, v + j * kBlur);
     return sum / 9.0;
-}
-
-template <class Pixel>
-bool bilinear(const ImageViewT<Pixel>& img, double x, double y, double& out) {
-    if (!(x >= 0 && y >= 0 && x <= img.width - 1 && y <= img.height - 1)) return false;
-    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
-    const int x1 = x0 + 1 < img.width ? x0 + 1 : x0, y1 = y0 + 1 < img.height ? y0 + 1 : y0;
-    const double fx = x - x0, fy = y - y0;
-    const Pixel* r0 = img.row(y0);
-    const Pixel* r1 = img.row(y1);
-    out = (r0[x0] * (1 - fx) + r0[x1] * fx) * (1 - fy) + (r1[x0] * (1 - fx) + r1[x1] * fx) * fy;
-    return true;
 }
 
 struct Zncc {
@@ -70,7 +60,7 @@ Appearance match(const ImageViewT<Pixel>& img, const Ellipse& e, double angle, M
             const double x = e.x + f * (e.a * ct * ux - e.b * st * uy);
             const double y = e.y + f * (e.a * ct * uy + e.b * st * ux);
             double v;
-            if (!bilinear(img, x, y, v)) return {};
+            if (!detail::bilinear(img, x, y, v)) return {};
             const double m = seen_reflectance(family, bits, word, f * cu, f * sv);
             all.add(v, m);
             if (f > geometry::kCoreRadius && f < geometry::kTeethOuterRadius) teeth.add(v, m);
@@ -78,7 +68,7 @@ Appearance match(const ImageViewT<Pixel>& img, const Ellipse& e, double angle, M
         // Across the sticker's cut edge: its paper against what it is stuck on.
         double paper, beyond;
         const auto at = [&](double f, double& v) {
-            return bilinear(img, e.x + f * (e.a * ct * ux - e.b * st * uy), e.y + f * (e.a * ct * uy + e.b * st * ux), v);
+            return detail::bilinear(img, e.x + f * (e.a * ct * ux - e.b * st * uy), e.y + f * (e.a * ct * uy + e.b * st * ux), v);
         };
         if (!at(kPaperSample, paper) || !at(kBeyondSample, beyond)) return {};
         rim_step[static_cast<std::size_t>(k)] = paper - beyond;

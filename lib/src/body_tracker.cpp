@@ -47,8 +47,6 @@ void BodyTracker::capture(const ImageView& image, double x, double y, int half, 
     const int cx = static_cast<int>(std::lround(x)), cy = static_cast<int>(std::lround(y));
     if (image.empty() || cx - half_ < 0 || cy - half_ < 0 || cx + half_ >= image.width || cy + half_ >= image.height)
         return;
-    x_ = cx;
-    y_ = cy;
     // The reported position is sub-pixel, the patch whole-pixel: keep the difference.
     frac_x_ = x - cx;
     frac_y_ = y - cy;

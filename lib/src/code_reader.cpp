@@ -2,6 +2,8 @@
 
 #include "whycomb/marker_geometry.h"
 
+#include "bilinear.h"
+
 #include <array>
 #include <cmath>
 #include <complex>
@@ -15,18 +17,6 @@ constexpr int kRadii = 3;
 // Radii across the code annulus (fractions of R), kept away from its edges, which blur and
 // threshold shifts move.
 constexpr std::array<double, kRadii> kRadiusFractions = {0.41, 0.47, 0.53};
-
-template <class Pixel>
-bool bilinear(const ImageViewT<Pixel>& img, double x, double y, double& out) {
-    if (x < 0 || y < 0 || x > img.width - 1 || y > img.height - 1) return false;
-    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
-    const int x1 = x0 + 1 < img.width ? x0 + 1 : x0, y1 = y0 + 1 < img.height ? y0 + 1 : y0;
-    const double fx = x - x0, fy = y - y0;
-    const Pixel* r0 = img.row(y0);
-    const Pixel* r1 = img.row(y1);
-    out = (r0[x0] * (1 - fx) + r0[x1] * fx) * (1 - fy) + (r1[x0] * (1 - fx) + r1[x1] * fx) * fy;
-    return true;
-}
 
 template <class Pixel>
 CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, const Ellipse& e,
@@ -57,7 +47,7 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
             const double px = e.x + f * (e.a * ct * ux + e.b * st * vx);
             const double py = e.y + f * (e.a * ct * uy + e.b * st * vy);
             double s;
-            if (!bilinear(img, px, py, s)) return CodeReading{};  // part of the code is outside
+            if (!detail::bilinear(img, px, py, s)) return CodeReading{};  // part of the code is outside
             rings[static_cast<std::size_t>(ri)][static_cast<std::size_t>(k)] = s;
             sum += s;
         }

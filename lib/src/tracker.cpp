@@ -502,7 +502,7 @@ struct Tracker::Impl {
                 s.r.y = body.y;
                 s.r.confidence = 0.5 * body.score * (1.0 - double(s.hidden_frames) / kMaxHiddenFrames);
                 update_velocity(s, true, px0, py0);
-                if (kFollowBody) capture_body(s, img);
+                capture_body(s, img);
                 return;
             }
             set_lost(s);
@@ -516,7 +516,7 @@ struct Tracker::Impl {
         s.r.confidence = std::clamp(m.score, 0.0, 1.0);
         s.lost_frames = 0;
         update_velocity(s, had_position, px0, py0);
-        if (m.score >= kAnchorKernel) capture_body(s, img);
+        capture_body(s, img);
     }
 
     // Where a held marker's surroundings went since the last frame: computed once per frame,
@@ -549,8 +549,6 @@ struct Tracker::Impl {
     }
 
     static constexpr double kBodyRadii = 5.0;
-    static constexpr double kAnchorKernel = 0.0;    // kernel score that re-takes the body patch
-    static constexpr bool kFollowBody = true;
     static constexpr int kFreshBody = 3;         // hidden frames in which the body overrules a faint edge
     static constexpr double kWeakKernel = 0.35;     // below it the kernel must agree with the body
     static constexpr double kAgreeRadii = 0.3;

@@ -2,13 +2,14 @@
 // thorax, abdomen, the court that moves with her, the bee on top) matched from frame to frame.
 //
 // When no part of the marker's edge is left to see, the marker kernels have nothing to hold on
-// to, but the queen's large body and her court still move with her. The patch is taken where
-// the marker was last seen clearly and kept (re-taking it every frame lets it drift onto the
-// bee that crawls over her); the match is a zero-mean normalised correlation, so fog and light
-// changes drop out and the score is a confidence. As she turns or the court rearranges, the score
-// falls and the tracker gives up honestly. A cut to another part of the comb, or a camera move,
-// replaces the patch's content at once: the same score tells the tracker that a held position
-// has gone stale.
+// to, but the queen's large body and her court still move with her. The tracker re-takes the
+// patch at every position it reports, so it follows her turning (a patch kept from the last
+// clear view scored only about 0.6 under a crawling worker); the match is a Gaussian-weighted
+// zero-mean normalised correlation, so fog and light changes drop out and the score is a
+// confidence. The patch drifts with a worker crawling over a still queen and lags a walking one,
+// so the tracker follows it for a few frames only. A cut to another part of the comb, or a camera
+// move, replaces the patch's content at once: the same score tells the tracker that a held
+// position has gone stale.
 #pragma once
 
 #include "whycomb/conv_tracker.h"
@@ -25,8 +26,6 @@ public:
     void capture(const ImageView& image, double x, double y, int half, int step);
     bool captured() const { return !values_.empty(); }
     void clear() { values_.clear(); }
-    double x() const { return x_; }
-    double y() const { return y_; }
 
     // Best position of the patch's centre within `shift` px of (px, py); score = ZNCC.
     ConvMatch match(const ImageView& image, double px, double py, int shift) const;
@@ -37,8 +36,8 @@ private:
     template <class Pixel>
     ConvMatch match_impl(const ImageViewT<Pixel>& img, int x0, int y0, int shift) const;
 
-    double x_ = 0, y_ = 0;           // where the patch was taken (its centre, a whole pixel)
-    double frac_x_ = 0, frac_y_ = 0;  // the tracked position's offset from that pixel
+    // The tracked position's offset from the whole pixel the patch is centred on.
+    double frac_x_ = 0, frac_y_ = 0;
     int half_ = 0, step_ = 1;
     std::vector<float> values_;   // weight times (patch less its weighted mean), row by row
     std::vector<float> weights_;  // Gaussian weights of the samples
