@@ -478,6 +478,10 @@ struct Tracker::Impl {
                 if (m.valid && m.score < kFarScore) m.valid = false;
             }
         }
+        // An edge found by the kernel alone takes a lost marker back only where it looks like
+        // this marker's print at all: the comb holds ring-shaped edges that score like a half-hidden
+        // marker for as long as one cares to look (it would be followed for hundreds of frames).
+        if (m.valid && fusion && lost && !looks_like_print(s, img, m)) m.valid = false;
         bool kernel_ok = m.valid && !(fusion && m.score < p.min_correlation);
         // The queen's surroundings where the marker was last seen clearly: they move with her
         // while the marker is hidden, and are replaced when the view is cut.
@@ -517,6 +521,20 @@ struct Tracker::Impl {
         s.lost_frames = 0;
         update_velocity(s, had_position, px0, py0);
         capture_body(s, img);
+    }
+
+    // The appearance test (appearance.h) for a kernel match of a lost marker: the print of its
+    // code at its last size and orientation. Half hidden or turned, a marker still correlates
+    // clearly (0.24..0.78 where our sequences took one back); comb structures do not (<= 0).
+    bool looks_like_print(const Slot& s, const ImageView& img, const ConvMatch& m) const {
+        const bool coded = p.detector.family == MarkerFamily::WhyCode;
+        if (coded && s.r.id == 0) return true;  // no code read yet: nothing to draw
+        Ellipse at = s.conv.shape();
+        at.x = m.x;
+        at.y = m.y;
+        const Appearance a = appearance_match(img, at, s.r.angle, p.detector.family, p.detector.bits,
+                                              coded ? necklace.word(s.r.id) : 0u);
+        return a.print >= kReacquireAppearance;
     }
 
     // Where a held marker's surroundings went since the last frame: computed once per frame,
@@ -562,6 +580,7 @@ struct Tracker::Impl {
     static constexpr double kLostNearRadii = 4.0;    // widest window at the lost threshold
     static constexpr double kFarWindowRadii = 8.0;    // widest kernel search for a lost marker
     static constexpr double kFarScore = 0.65;         // edge score to re-acquire it far away
+    static constexpr double kReacquireAppearance = 0.2;  // print correlation to take it back
 };
 
 Tracker::Tracker(const TrackerParams& params) : impl_(std::make_unique<Impl>(params)) {}

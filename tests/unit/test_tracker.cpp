@@ -346,3 +346,32 @@ TEST(Tracker, LookAlikesInAHiveWithoutTheMarkerDoNotStartATrack) {
     EXPECT_GE(detector_reports, 3) << "the hive must hold look-alikes for this test to mean anything";
     EXPECT_EQ(fusion_reports, 0);
 }
+
+// The comb holds ring-shaped edges that the edge kernel scores like a half-hidden marker: a
+// cell's bright wall around a dark centre gives the marker's outer edge and the sticker's rim
+// (score ~0.9). Taken for a lost marker, such a ring was followed for 160 frames in a hive
+// sequence. A kernel match takes a lost marker back only where it looks like its print.
+TEST(Tracker, ALostMarkerIsNotTakenBackByARingOfTheComb) {
+    std::mt19937 rng(34);
+    Canvas comb = textured(220, 160, rng);
+    const double ring_x = 100, ring_y = 80;
+    for (int y = 0; y < comb.height; ++y)
+        for (int x = 0; x < comb.width; ++x) {
+            const double d = std::hypot(x - ring_x, y - ring_y);
+            if (d < 22) comb.at(x, y) = d < 7.7 ? 30 : d < 11 ? 160 : d < 14.1 ? 210 : 30;
+        }
+    Tracker tracker;
+    for (int i = 0; i < 5; ++i) {
+        const Frame f = render(rng, comb, 70, 80, 0, 0);
+        EXPECT_EQ(tracker.process(f.image.view()).markers.at(0).state, TrackState::Detected) << i;
+    }
+    // The marker is gone (its bee left the view); the ring stays within the lost marker's reach.
+    int lost = 0;
+    for (int i = 0; i < 60; ++i) {
+        const Image8 img = without_marker(rng, comb);
+        const MarkerResult m = tracker.process(img.view()).markers.at(0);
+        if (m.state == TrackState::Lost) { ++lost; continue; }
+        EXPECT_GT(std::hypot(m.x - ring_x, m.y - ring_y), 10.0) << "frame " << i << ": the ring taken for the marker";
+    }
+    EXPECT_GE(lost, 40) << "the body may follow a vanished marker briefly, then it is lost";
+}
