@@ -70,6 +70,7 @@ struct Slot {
     ConvMatch body_now;       // where they are in the current frame (once body_checked)
     bool body_checked = false;
     int hidden_frames = 0;    // consecutive frames followed by the body alone
+    double hide_x = 0, hide_y = 0;  // where the marker was when the body alone took over
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
 };
 
@@ -486,7 +487,12 @@ struct Tracker::Impl {
         // The queen's surroundings where the marker was last seen clearly: they move with her
         // while the marker is hidden, and are replaced when the view is cut.
         const ConvMatch body = body_match(s, img);
-        const bool body_ok = body.valid && body.score >= kBodyScore && s.hidden_frames < kMaxHiddenFrames;
+        // The patch drags along with a worker crawling over a still queen and lags a walking
+        // one by about as much as it moves: once it has gone half a radius from where the marker
+        // vanished, its position is a guess (beyond the 7-px threshold as often as not).
+        const double hx = s.hidden_frames == 0 ? px0 : s.hide_x, hy = s.hidden_frames == 0 ? py0 : s.hide_y;
+        const bool body_near = std::hypot(body.x - hx, body.y - hy) <= kBodyReachRadii * r;
+        const bool body_ok = body.valid && body.score >= kBodyScore && s.hidden_frames < kMaxHiddenFrames && body_near;
         if (body.valid && body.score < kCutScore) {
             set_lost(s);  // the kernel may hold some edge, but not in the scene it was in
             s.cut = true;
@@ -500,6 +506,10 @@ struct Tracker::Impl {
         if (!kernel_ok) {
             if (body_ok) {
                 // No usable edge of the marker is left: follow the queen's body for a while.
+                if (s.hidden_frames == 0) {
+                    s.hide_x = px0;
+                    s.hide_y = py0;
+                }
                 ++s.hidden_frames;
                 s.r.state = TrackState::Tracked;
                 s.r.x = body.x;
@@ -573,6 +583,7 @@ struct Tracker::Impl {
     static constexpr double kBodyScore = 0.8;       // body match that follows a hidden marker
     static constexpr double kCutScore = 0.5;        // body match below which the scene changed
     static constexpr int kMaxHiddenFrames = 15;     // longest run followed by the body alone
+    static constexpr double kBodyReachRadii = 0.5;  // farthest it follows her from where it began
 
     static constexpr double kReacquireMargin = 0.2;   // extra edge score to resume from lost ...
     static constexpr double kFaintReacquireMargin = 0.1;  // ... or this much amid the queen's body
