@@ -306,7 +306,11 @@ TEST(Tracker, FollowsTheQueensBodyWhileAWorkerHidesTheWholeMarker) {
     }
     for (int i = 0; i < 10; ++i) {
         const MarkerResult m = tracker.process(frame(++x, y, 0, 60).view()).markers.at(0);
-        EXPECT_EQ(m.state, TrackState::Tracked) << "hidden frame " << i;
+        // The body follows her while it stays within half a radius of where the marker
+        // vanished; once she has walked a radius on, its lag makes it a guess: lost.
+        if (i < 4) EXPECT_EQ(m.state, TrackState::Tracked) << "hidden frame " << i;
+        if (i >= 8) EXPECT_EQ(m.state, TrackState::Lost) << "hidden frame " << i;
+        if (m.state == TrackState::Lost) continue;
         // Within the evaluation's 7-px threshold; the body lags a walking queen a little.
         EXPECT_LT(std::hypot(m.x - x, m.y - y), 5.0) << "hidden frame " << i;
         EXPECT_LT(m.confidence, 0.5) << "a position from the body alone is a weak one";
