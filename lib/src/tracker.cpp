@@ -241,16 +241,23 @@ struct Tracker::Impl {
 
     // Appearance and rim of a detection (appearance.h), when the detector left them out.
     void measure_appearance(Detection& d, const ImageView& img) const {
-        Ellipse centred = d.outer;
-        centred.x = d.x;
-        centred.y = d.y;
-        const bool coded = p.detector.family == MarkerFamily::WhyCode;
-        if (coded && d.id == 0) return;
-        const Appearance a = appearance_match(img, centred, d.angle, p.detector.family, p.detector.bits,
-                                              coded ? necklace.word(d.id) : 0u);
+        Appearance a;
+        if (!print_match(img, d.outer, d.x, d.y, d.angle, d.id, a)) return;
         d.appearance = a.print;
         d.teeth_appearance = a.teeth;
         d.rim_step = a.rim;
+    }
+
+    // The marker of this shape, centre, orientation and ID against its ideal print
+    // (appearance.h); false when a code must be read to draw the print and was not.
+    bool print_match(const ImageView& img, Ellipse shape, double x, double y, double angle, int id,
+                     Appearance& out) const {
+        const bool coded = p.detector.family == MarkerFamily::WhyCode;
+        if (coded && id == 0) return false;
+        shape.x = x;
+        shape.y = y;
+        out = appearance_match(img, shape, angle, p.detector.family, p.detector.bits, coded ? necklace.word(id) : 0u);
+        return true;
     }
 
     // The nearest detection within the slot's motion gate that can be its marker, or -1. Right
@@ -349,9 +356,8 @@ struct Tracker::Impl {
             detector.detect(img, hints, dets, full);
             // The local search found nothing for a followed marker: it is hidden, or the view was
             // cut or moved and the marker is elsewhere. Look at the whole frame before the kernel
-            // holds a position that may be stale.
-            // A collapse of the queen's surroundings (body_tracker.h) means the view was cut or
-            // moved: then the whole frame is searched in earnest.
+            // holds a position that may be stale; in earnest when the queen's surroundings
+            // collapsed (body_tracker.h), which means the view was cut or moved.
             bool missed = false, scene_changed = false;
             for (Slot& s : slots) {
                 if (!s.active || near_candidate(s) >= 0) continue;
@@ -490,8 +496,11 @@ struct Tracker::Impl {
         // The patch drags along with a worker crawling over a still queen and lags a walking
         // one by about as much as it moves: once it has gone half a radius from where the marker
         // vanished, its position is a guess (beyond the 7-px threshold as often as not).
-        const double hx = s.hidden_frames == 0 ? px0 : s.hide_x, hy = s.hidden_frames == 0 ? py0 : s.hide_y;
-        const bool body_near = std::hypot(body.x - hx, body.y - hy) <= kBodyReachRadii * r;
+        if (s.hidden_frames == 0) {
+            s.hide_x = px0;
+            s.hide_y = py0;
+        }
+        const bool body_near = std::hypot(body.x - s.hide_x, body.y - s.hide_y) <= kBodyReachRadii * r;
         const bool body_ok = body.valid && body.score >= kBodyScore && s.hidden_frames < kMaxHiddenFrames && body_near;
         if (body.valid && body.score < kCutScore) {
             set_lost(s);  // the kernel may hold some edge, but not in the scene it was in
@@ -506,10 +515,6 @@ struct Tracker::Impl {
         if (!kernel_ok) {
             if (body_ok) {
                 // No usable edge of the marker is left: follow the queen's body for a while.
-                if (s.hidden_frames == 0) {
-                    s.hide_x = px0;
-                    s.hide_y = py0;
-                }
                 ++s.hidden_frames;
                 s.r.state = TrackState::Tracked;
                 s.r.x = body.x;
@@ -537,13 +542,8 @@ struct Tracker::Impl {
     // code at its last size and orientation. Half hidden or turned, a marker still correlates
     // clearly (0.24..0.78 where our sequences took one back); comb structures do not (<= 0).
     bool looks_like_print(const Slot& s, const ImageView& img, const ConvMatch& m) const {
-        const bool coded = p.detector.family == MarkerFamily::WhyCode;
-        if (coded && s.r.id == 0) return true;  // no code read yet: nothing to draw
-        Ellipse at = s.conv.shape();
-        at.x = m.x;
-        at.y = m.y;
-        const Appearance a = appearance_match(img, at, s.r.angle, p.detector.family, p.detector.bits,
-                                              coded ? necklace.word(s.r.id) : 0u);
+        Appearance a;
+        if (!print_match(img, s.conv.shape(), m.x, m.y, s.r.angle, s.r.id, a)) return true;  // nothing to draw
         return a.print >= kReacquireAppearance;
     }
 

@@ -41,6 +41,14 @@ inline Scene render_one(std::mt19937& rng, double diameter, int bits = 2, int id
     return s;
 }
 
+// A textured grey background (noise blurred by `blur` px), like an out-of-focus comb.
+inline Canvas textured(int w, int h, std::mt19937& rng, double blur) {
+    Canvas c(w, h, 120);
+    add_noise(c, 60, rng);
+    gaussian_blur(c, blur);
+    return c;
+}
+
 inline double angle_error(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
 
 }  // namespace whycomb::test

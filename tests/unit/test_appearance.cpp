@@ -79,12 +79,7 @@ TEST(Appearance, OutsideTheImageIsNotANumber) {
 
 namespace {
 
-Canvas texture(int w, int h, std::mt19937& rng) {
-    Canvas c(w, h, 120);
-    add_noise(c, 60, rng);
-    gaussian_blur(c, 2.0);
-    return c;
-}
+Canvas texture(int w, int h, std::mt19937& rng) { return test::textured(w, h, rng, 2.0); }
 
 // The canvas moved by (dx, dy) px, bilinear.
 Canvas shifted(const Canvas& c, double dx, double dy) {

@@ -15,13 +15,8 @@ using namespace whycomb;
 
 namespace {
 
-// A textured grey background (blurred noise), like an out-of-focus comb.
-Canvas textured(int w, int h, std::mt19937& rng) {
-    Canvas c(w, h, 120);
-    add_noise(c, 60, rng);
-    gaussian_blur(c, 3.0);
-    return c;
-}
+// The tests' comb: noise blurred by 3 px.
+Canvas textured(int w, int h, std::mt19937& rng) { return test::textured(w, h, rng, 3.0); }
 
 // A dark worker bee as an ellipse of `length` px along `heading`, drawn over the canvas.
 void draw_bee(Canvas& c, double x, double y, double length, double width, double heading) {
@@ -308,8 +303,12 @@ TEST(Tracker, FollowsTheQueensBodyWhileAWorkerHidesTheWholeMarker) {
         const MarkerResult m = tracker.process(frame(++x, y, 0, 60).view()).markers.at(0);
         // The body follows her while it stays within half a radius of where the marker
         // vanished; once she has walked a radius on, its lag makes it a guess: lost.
-        if (i < 4) EXPECT_EQ(m.state, TrackState::Tracked) << "hidden frame " << i;
-        if (i >= 8) EXPECT_EQ(m.state, TrackState::Lost) << "hidden frame " << i;
+        if (i < 4) {
+            EXPECT_EQ(m.state, TrackState::Tracked) << "hidden frame " << i;
+        }
+        if (i >= 8) {
+            EXPECT_EQ(m.state, TrackState::Lost) << "hidden frame " << i;
+        }
         if (m.state == TrackState::Lost) continue;
         // Within the evaluation's 7-px threshold; the body lags a walking queen a little.
         EXPECT_LT(std::hypot(m.x - x, m.y - y), 5.0) << "hidden frame " << i;
