@@ -44,6 +44,8 @@ const char* kUsage =
     "  --px-per-mm X         scene scale, 2..50 (default 8: half a comb in 1600x1200)\n"
     "  --marker-px P         marker outer diameter, px, 8..400 (default 2.75 mm at the scale: 22 px)\n"
     "  --motion-blur         smear moving bees over the exposure\n"
+    "  --court-rides         court bees keep crawling over and standing on the queen while she\n"
+    "                        walks (a stress case: she walks far with the marker hidden)\n"
     "  --video FILE          write a video (.avi or .mkv, MJPG) instead of PNG frames\n"
     "  --fps F               video frame rate (default 10)\n"
     "  --quiet               no progress bar\n";
@@ -77,6 +79,7 @@ synth::HiveConfig config_from(const Args& args) {
     if (args.has("marker-px") && !(c.marker_px >= 8 && c.marker_px <= 400))
         throw std::invalid_argument("option --marker-px must be 8..400");
     c.scenario.motion_blur = args.flag("motion-blur");
+    c.scenario.court_rides_walking_queen = args.flag("court-rides");
     const std::string err = synth::validate(c);
     if (!err.empty()) throw std::invalid_argument(err);
     return c;
@@ -124,7 +127,7 @@ int cmd_synth(int argc, char** argv) {
     Args args(argc, argv,
               {"preset", "output", "frames", "width", "height", "seed", "bits", "id", "px-per-mm",
                "marker-px", "video", "fps"},
-              {"motion-blur", "quiet"});
+              {"motion-blur", "court-rides", "quiet"});
     if (args.help()) {
         std::fputs(kUsage, stdout);
         return 0;

@@ -94,6 +94,10 @@ struct HiveScenario {
     double crawl_stop_chance = 0.6;
     int crawl_stop_max = 50;
     double queen_walking = 0.3;  // fraction of the time the queen walks rather than rests
+    // A walking queen's court gives way, as in a hive: crawls under way finish without stopping
+    // on her and new ones wait until she rests. true keeps them crawling over and standing on her
+    // while she walks, a stress case in which she walks far with the marker hidden.
+    bool court_rides_walking_queen = false;
     // Shots: with shot_frames > 0 the sequence is cut every ~shot_frames frames and the queen
     // is placed anew; a shot has no queen with chance `no_queen` and a queen without a marker
     // with chance `no_marker`.

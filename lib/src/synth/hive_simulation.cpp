@@ -168,6 +168,11 @@ void HiveSimulation::start_crawl(CourtBee& c) {
 
 void HiveSimulation::step_court(CourtBee& c) {
     if (c.crawling) {
+        if (queen_.walking && !cfg_.scenario.court_rides_walking_queen) {
+            // She walks on: a bee standing on her moves on and does not stop again.
+            c.stop_left = 0;
+            c.stop_at = 2;
+        }
         if (c.stop_left > 0) {
             --c.stop_left;
             return;
@@ -213,7 +218,8 @@ void HiveSimulation::advance() {
     for (CourtBee& c : court_) step_court(c);
     const int crawling = static_cast<int>(
         std::count_if(court_.begin(), court_.end(), [](const CourtBee& c) { return c.crawling; }));
-    if (!court_.empty() && crawling < s.max_crawlers && chance(rng_, s.crawl_rate)) {
+    const bool court_may_crawl = !queen_.walking || s.court_rides_walking_queen;
+    if (!court_.empty() && court_may_crawl && crawling < s.max_crawlers && chance(rng_, s.crawl_rate)) {
         CourtBee& c =
             court_[static_cast<std::size_t>(uniform_int(rng_, 0, static_cast<int>(court_.size()) - 1))];
         if (!c.crawling) start_crawl(c);

@@ -255,3 +255,40 @@ TEST(SynthHive, InvalidConfigsAreRejectedWithTheirField) {
     c.scenario.court_max = 3;
     EXPECT_NE(synth::validate(c).find("court"), std::string::npos);
 }
+
+// In a hive the court gives way to a walking queen: no worker stands on her back while she walks,
+// so she rarely walks far with the marker hidden. With the court riding on her (the stress case)
+// she does, for tens of frames.
+TEST(SynthHive, TheCourtGivesWayToAWalkingQueen) {
+    auto walked_hidden = [](bool court_rides, double& longest) {
+        double total = 0;
+        longest = 0;
+        for (std::uint32_t seed : {1u, 2u, 3u}) {
+            synth::HiveConfig c = synth::preset_config(synth::HivePreset::Occluded);
+            c.width = 640;
+            c.height = 480;
+            c.seed = seed;
+            c.scenario.court_rides_walking_queen = court_rides;
+            synth::HiveSequence seq(c);
+            synth::FrameTruth last = seq.truth(0);
+            double run = 0;  // distance walked since the marker was last half visible
+            for (int i = 1; i < seq.frames(); ++i) {
+                const synth::FrameTruth t = seq.truth(i);
+                const double step = std::hypot(t.x - last.x, t.y - last.y);
+                run = t.visible >= 0.5 ? 0 : run + step;
+                if (t.visible < 0.2) total += step;
+                longest = std::max(longest, run);
+                last = t;
+            }
+        }
+        return total;
+    };
+    double longest_giving_way, longest_riding;
+    const double giving_way = walked_hidden(false, longest_giving_way);
+    const double riding = walked_hidden(true, longest_riding);
+    std::printf("[ info     ] walked with the marker hidden, 3 sequences: %.0f px (court gives way), %.0f px "
+                "(court rides); longest walk under cover %.0f px / %.0f px\n",
+                giving_way, riding, longest_giving_way, longest_riding);
+    EXPECT_LT(giving_way, 0.5 * riding);
+    EXPECT_LT(longest_giving_way, longest_riding);
+}
