@@ -71,6 +71,25 @@ struct Slot {
     bool body_checked = false;
     int hidden_frames = 0;    // consecutive frames followed by the body alone
     double hide_x = 0, hide_y = 0;  // where the marker was when the body alone took over
+    double hide_speed = 0;          // and how fast it moved then, px per frame (trail_speed())
+    // The last reported positions (the paper's position buffer), newest at trail_x[trail_head].
+    static constexpr int kTrail = 8;
+    double trail_x[kTrail] = {}, trail_y[kTrail] = {};
+    int trail_head = 0, trail_count = 0;
+    void remember(double x, double y) {
+        trail_head = (trail_head + 1) % kTrail;
+        trail_x[trail_head] = x;
+        trail_y[trail_head] = y;
+        trail_count = std::min(trail_count + 1, kTrail);
+    }
+    // Mean speed over the buffer, px per frame: a partly hidden marker's position jitters by a
+    // pixel or so, which the frame-to-frame velocity takes for motion.
+    double trail_speed() const {
+        if (trail_count < 2) return 0;
+        const int oldest = (trail_head - (trail_count - 1) + kTrail) % kTrail;
+        return std::hypot(trail_x[trail_head] - trail_x[oldest], trail_y[trail_head] - trail_y[oldest]) /
+               (trail_count - 1);
+    }
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
 };
 
@@ -147,8 +166,9 @@ struct Tracker::Impl {
     }
     static constexpr double kSizeTolerance = 0.3;   // marker radius may change by tilt and zoom
     static constexpr double kNearQuality = 0.5;     // partial occlusion halves a reading at most
-    static constexpr double kFarQuality = 0.5;      // a re-acquisition elsewhere (it must also
-                                                    // look like a print: acquirable())
+    static constexpr double kFarQuality = 0.3;      // a re-acquisition elsewhere, perhaps under
+                                                    // thicker fog (it must also look like a
+                                                    // print: acquirable())
     static constexpr double kFarQualityDetectorOnly = 0.75;  // whycode: no appearance test
     static constexpr double kQualityDecay = 0.98;   // per detection: fog comes and goes slowly
     static constexpr double kLostQualityDecay = 0.99;  // per lost frame
@@ -175,7 +195,8 @@ struct Tracker::Impl {
         s.threshold = d.threshold;
         // How the marker reads under the current light: fog changes it slowly, partial
         // occlusion lowers single readings, so keep a slowly decaying maximum.
-        s.quality = std::max(quality(d), kQualityDecay * s.quality);
+        // After a jump the light is another place's: the reading starts afresh.
+        s.quality = jump ? quality(d) : std::max(quality(d), kQualityDecay * s.quality);
         s.peak_quality = std::max(quality(d), kQualityDecay * s.peak_quality);
         s.lost_frames = 0;
         update_velocity(s, had_position, px, py);
@@ -429,8 +450,12 @@ struct Tracker::Impl {
             *weakest = Slot{};
             accept_detection(*weakest, index, dets[k], img, true);
         }
-        for (const Slot& s : slots)
-            if (s.active) result.markers.push_back(s.r);
+        for (Slot& s : slots) {
+            if (!s.active) continue;
+            if (s.r.state == TrackState::Lost) s.trail_count = 0;
+            else s.remember(s.r.x, s.r.y);
+            result.markers.push_back(s.r);
+        }
         frame_image = nullptr;
         return result;
     }
@@ -455,12 +480,6 @@ struct Tracker::Impl {
         // marker is taken back by the kernel only close to where it vanished and on clear
         // evidence; further away only the detector, which reads its code, re-acquires it.
         const bool lost = s.r.state == TrackState::Lost;
-        // After a cut the old position says nothing: only the detector, which checks the print,
-        // takes the marker back.
-        if (fusion && lost && s.cut) {
-            set_lost(s);
-            return;
-        }
         double half = p.search_window * r;
         double needed = p.min_correlation;
         if (fusion && p.max_speed > 0) half = std::min(half, p.max_speed * r + 2.0);
@@ -489,7 +508,21 @@ struct Tracker::Impl {
         // this marker's print at all: the comb holds ring-shaped edges that score like a half-hidden
         // marker for as long as one cares to look (it would be followed for hundreds of frames).
         if (m.valid && fusion && lost && !looks_like_print(s, img, m)) m.valid = false;
+        // After a cut the old position says little, and a worker crossing the queen looks like one
+        // (her surroundings vanish): only a marker in plain view there is taken back by the kernel,
+        // most of its edge seen and clearly its print; else the detector, which reads the code.
+        if (fusion && lost && s.cut) {
+            if (!(m.valid && m.score >= kFarScore && looks_like_print(s, img, m, kCutAppearance))) {
+                set_lost(s);
+                return;
+            }
+            s.cut = false;
+        }
         bool kernel_ok = m.valid && !(fusion && m.score < p.min_correlation);
+        // A faint edge a frame's plausible step away from where the marker should be is another
+        // bee's (a worker hurrying past the queen), not the marker's.
+        if (kernel_ok && fusion && !lost && m.score < kWeakKernel && std::hypot(m.x - px, m.y - py) > kWeakStepRadii * r)
+            kernel_ok = false;
         // The queen's surroundings where the marker was last seen clearly: they move with her
         // while the marker is hidden, and are replaced when the view is cut.
         const ConvMatch body = body_match(s, img);
@@ -499,9 +532,16 @@ struct Tracker::Impl {
         if (s.hidden_frames == 0) {
             s.hide_x = px0;
             s.hide_y = py0;
+            s.hide_speed = s.trail_speed();
         }
-        const bool body_near = std::hypot(body.x - s.hide_x, body.y - s.hide_y) <= kBodyReachRadii * r;
-        const bool body_ok = body.valid && body.score >= kBodyScore && s.hidden_frames < kMaxHiddenFrames && body_near;
+        const double body_moved = std::hypot(body.x - s.hide_x, body.y - s.hide_y);
+        const bool was_resting = s.hide_speed <= kRestSpeedRadii * r;
+        // A queen that was walking when the marker vanished does not stop dead: surroundings that
+        // stand still are a bee on top of her that does not move with her.
+        const bool body_keeps_pace =
+            was_resting || body_moved + kPaceSlackPx >= kPaceFraction * s.hide_speed * (s.hidden_frames + 1);
+        const bool body_ok = body.valid && body.score >= kBodyScore && s.hidden_frames < kMaxHiddenFrames &&
+                             body_moved <= kBodyReachRadii * r && body_keeps_pace;
         if (body.valid && body.score < kCutScore) {
             set_lost(s);  // the kernel may hold some edge, but not in the scene it was in
             s.cut = true;
@@ -510,15 +550,18 @@ struct Tracker::Impl {
         }
         // A faint edge match that strays from where the body says the queen is has latched
         // onto the bee over her.
-        if (kernel_ok && m.score < kWeakKernel && body_ok && s.hidden_frames < kFreshBody && std::hypot(m.x - body.x, m.y - body.y) > kAgreeRadii * r)
+        if (kernel_ok && m.score < kWeakKernel && body_ok && std::hypot(m.x - body.x, m.y - body.y) > kAgreeRadii * r)
             kernel_ok = false;
         if (!kernel_ok) {
             if (body_ok) {
-                // No usable edge of the marker is left: follow the queen's body for a while.
+                // No usable edge of the marker is left: follow the queen's body for a while. If she
+                // was resting and it stays where the marker vanished, that place is the better
+                // estimate (the patch jitters and drags with the bee crawling over her).
                 ++s.hidden_frames;
                 s.r.state = TrackState::Tracked;
-                s.r.x = body.x;
-                s.r.y = body.y;
+                const bool resting = was_resting && body_moved <= kRestRadii * r;
+                s.r.x = resting ? s.hide_x : body.x;
+                s.r.y = resting ? s.hide_y : body.y;
                 s.r.confidence = 0.5 * body.score * (1.0 - double(s.hidden_frames) / kMaxHiddenFrames);
                 update_velocity(s, true, px0, py0);
                 capture_body(s, img);
@@ -541,10 +584,11 @@ struct Tracker::Impl {
     // The appearance test (appearance.h) for a kernel match of a lost marker: the print of its
     // code at its last size and orientation. Half hidden or turned, a marker still correlates
     // clearly (0.24..0.78 where our sequences took one back); comb structures do not (<= 0).
-    bool looks_like_print(const Slot& s, const ImageView& img, const ConvMatch& m) const {
+    bool looks_like_print(const Slot& s, const ImageView& img, const ConvMatch& m,
+                          double min_print = kReacquireAppearance) const {
         Appearance a;
         if (!print_match(img, s.conv.shape(), m.x, m.y, s.r.angle, s.r.id, a)) return true;  // nothing to draw
-        return a.print >= kReacquireAppearance;
+        return a.print >= min_print;
     }
 
     // Where a held marker's surroundings went since the last frame: computed once per frame,
@@ -577,13 +621,17 @@ struct Tracker::Impl {
     }
 
     static constexpr double kBodyRadii = 5.0;
-    static constexpr int kFreshBody = 3;         // hidden frames in which the body overrules a faint edge
-    static constexpr double kWeakKernel = 0.35;     // below it the kernel must agree with the body
-    static constexpr double kAgreeRadii = 0.3;
+    static constexpr double kWeakKernel = 0.35;     // below it the kernel must agree with the body ...
+    static constexpr double kAgreeRadii = 0.5;
+    static constexpr double kWeakStepRadii = 0.5;   // ... and step no further from the prediction
     static constexpr double kBodyScore = 0.8;       // body match that follows a hidden marker
     static constexpr double kCutScore = 0.5;        // body match below which the scene changed
-    static constexpr int kMaxHiddenFrames = 15;     // longest run followed by the body alone
+    static constexpr int kMaxHiddenFrames = 100;    // longest run followed by the body alone
     static constexpr double kBodyReachRadii = 0.5;  // farthest it follows her from where it began
+    static constexpr double kRestRadii = 0.25;      // within it she rests where the marker vanished
+    static constexpr double kRestSpeedRadii = 0.03; // per frame: slower than this is resting ...
+    static constexpr double kPaceFraction = 0.5;    // ... else the body must move this share of her pace
+    static constexpr double kPaceSlackPx = 1.0;
 
     static constexpr double kReacquireMargin = 0.2;   // extra edge score to resume from lost ...
     static constexpr double kFaintReacquireMargin = 0.1;  // ... or this much amid the queen's body
@@ -592,6 +640,7 @@ struct Tracker::Impl {
     static constexpr double kFarWindowRadii = 8.0;    // widest kernel search for a lost marker
     static constexpr double kFarScore = 0.65;         // edge score to re-acquire it far away
     static constexpr double kReacquireAppearance = 0.2;  // print correlation to take it back
+    static constexpr double kCutAppearance = 0.6;        // ... after a cut
 };
 
 Tracker::Tracker(const TrackerParams& params) : impl_(std::make_unique<Impl>(params)) {}

@@ -378,3 +378,138 @@ TEST(Tracker, ALostMarkerIsNotTakenBackByARingOfTheComb) {
     }
     EXPECT_GE(lost, 40) << "the body may follow a vanished marker briefly, then it is lost";
 }
+
+namespace {
+
+// The queen of the body tests: a textured body under the marker, over the static comb, and a
+// dark worker over her at (bee_x, bee_y) when bee_length > 0.
+struct QueenScene {
+    Canvas comb, queen;
+    MarkerLook look;
+    QueenScene(std::mt19937& rng, int w, int h) : comb(textured(w, h, rng)), queen(120, 120, 80) {
+        add_noise(queen, 50, rng);
+        gaussian_blur(queen, 1.5);
+    }
+    Image8 frame(std::mt19937& rng, double x, double y, double bee_x, double bee_y, double bee_length) const {
+        Canvas c = comb;
+        const int qx = static_cast<int>(std::lround(x)), qy = static_cast<int>(std::lround(y));
+        for (int j = 0; j < queen.height; ++j)
+            for (int i = 0; i < queen.width; ++i)
+                if (std::hypot(i - 60.0, j - 60.0) < 45) c.at(qx - 60 + i, qy - 60 + j) = queen.at(i, j);
+        MarkerPose pose;
+        pose.x = x;
+        pose.y = y;
+        pose.radius = 11;
+        pose.angle = 0.3;
+        draw_marker(c, pose, look, 3);
+        if (bee_length > 0) draw_bee(c, bee_x, bee_y, bee_length, 0.45 * bee_length, 0.2);
+        gaussian_blur(c, 0.7);
+        add_noise(c, 3, rng);
+        return to_image8(c);
+    }
+};
+
+}  // namespace
+
+// A worker that settles on a resting queen hides the marker for as long as it sits there; her
+// surroundings stay where they were, and so does she: held at that place, not lost.
+TEST(Tracker, ARestingQueenStaysTrackedWhileAWorkerSitsOnHerMarker) {
+    std::mt19937 rng(41);
+    const QueenScene scene(rng, 240, 200);
+    Tracker tracker;
+    const double x = 110, y = 100;
+    for (int i = 0; i < 6; ++i)
+        EXPECT_EQ(tracker.process(scene.frame(rng, x, y, 0, 0, 0).view()).markers.at(0).state, TrackState::Detected);
+    for (double offset : {30.0, 20.0, 12.0, 6.0}) tracker.process(scene.frame(rng, x, y, x + offset, y, 60).view());
+    for (int i = 0; i < 60; ++i) {  // four times as long as the body alone used to hold her
+        const MarkerResult m = tracker.process(scene.frame(rng, x, y, x, y, 60).view()).markers.at(0);
+        ASSERT_EQ(m.state, TrackState::Tracked) << "hidden frame " << i;
+        EXPECT_LT(std::hypot(m.x - x, m.y - y), 1.5) << "hidden frame " << i;
+        EXPECT_LT(m.confidence, 0.5) << "a position from the body alone is a weak one";
+    }
+    const MarkerResult back = tracker.process(scene.frame(rng, x, y, 0, 0, 0).view()).markers.at(0);
+    EXPECT_EQ(back.state, TrackState::Detected);
+}
+
+// A queen walks on under a large worker that stands still: once it covers the marker, the patch
+// around her is mostly the worker and stands still too. She does not stop dead, so the tracker
+// declares her lost rather than report the worker's place.
+TEST(Tracker, AWalkingQueenIsNotHeldWhereAStillWorkerCoversHer) {
+    std::mt19937 rng(42);
+    const QueenScene scene(rng, 320, 200);
+    Tracker tracker;
+    const double y = 100, speed = 1.5, bee_x = 170, bee_length = 140;
+    int reports = 0, lost = 0;
+    for (int i = 0; i < 50; ++i) {
+        const double x = 80 + speed * i;
+        const MarkerResult m = tracker.process(scene.frame(rng, x, y, bee_x, y, bee_length).view()).markers.at(0);
+        if (m.state == TrackState::Lost) {
+            ++lost;
+            continue;
+        }
+        ++reports;
+        EXPECT_LT(std::hypot(m.x - x, m.y - y), 7.0) << "frame " << i << ": a report beyond the 7-px threshold";
+    }
+    EXPECT_GT(reports, 20);
+    EXPECT_GT(lost, 0) << "held under the worker all along";
+}
+
+// A worker crossing the queen replaces her surroundings as a cut would, and the track ends. When
+// the marker is back in plain view where it vanished the kernel takes it back, even where the
+// detector cannot see it (a leg across its core; here the detector's size range leaves it out).
+TEST(Tracker, AMarkerInPlainViewIsTakenBackAfterAWorkerCrossedTheQueen) {
+    std::mt19937 rng(43);
+    const QueenScene scene(rng, 260, 220);
+    Tracker tracker;
+    const double x = 130, y = 110;
+    for (int i = 0; i < 5; ++i)
+        EXPECT_EQ(tracker.process(scene.frame(rng, x, y, 0, 0, 0).view()).markers.at(0).state, TrackState::Detected);
+    bool lost = false;
+    for (double offset : {-40.0, -20.0, 0.0, 20.0, 40.0}) {  // a large bee over her whole surroundings
+        const MarkerResult m = tracker.process(scene.frame(rng, x, y, x + offset, y, 170).view()).markers.at(0);
+        lost = lost || m.state == TrackState::Lost;
+    }
+    EXPECT_TRUE(lost) << "her surroundings were covered: the crossing ends the track";
+    TrackerParams blind = tracker.params();
+    blind.detector.min_radius = 30;  // the detector no longer finds the 11-px marker
+    tracker.set_params(blind);
+    int back_at = -1;
+    for (int i = 0; i < 4; ++i) {
+        const MarkerResult m = tracker.process(scene.frame(rng, x, y, 0, 0, 0).view()).markers.at(0);
+        if (m.state == TrackState::Lost) continue;
+        EXPECT_EQ(m.state, TrackState::Tracked);
+        EXPECT_LT(std::hypot(m.x - x, m.y - y), 1.0) << "frame " << i;
+        if (back_at < 0) back_at = i;
+    }
+    EXPECT_EQ(back_at, 0) << "taken back in the first frame in plain view";
+}
+
+// After a cut the marker may be under thicker fog than where it was: less than half the contrast
+// (fog drifts across the glass). It reads like a print all the same and is taken at once.
+TEST(Tracker, ACutToAFoggierPlaceStillJumpsToTheMarker) {
+    std::mt19937 rng(44);
+    const Canvas here = textured(220, 170, rng), elsewhere = textured(220, 170, rng);
+    Tracker tracker;
+    MarkerLook clear, foggy;
+    foggy.black = 95;
+    foggy.white = 175;  // 40 % of the clear print's contrast
+    auto frame = [&](const Canvas& bg, const MarkerLook& look, double x, double y) {
+        Canvas c = bg;
+        MarkerPose pose;
+        pose.x = x;
+        pose.y = y;
+        pose.radius = 11;
+        pose.angle = 0.3;
+        draw_marker(c, pose, look, 3);
+        gaussian_blur(c, 0.7);
+        add_noise(c, 2, rng);
+        return to_image8(c);
+    };
+    for (int i = 0; i < 5; ++i)
+        EXPECT_EQ(tracker.process(frame(here, clear, 60.0 + i, 70).view()).markers.at(0).state, TrackState::Detected);
+    for (int i = 0; i < 3; ++i) {
+        const MarkerResult m = tracker.process(frame(elsewhere, foggy, 150.0 + i, 110).view()).markers.at(0);
+        EXPECT_EQ(m.state, TrackState::Detected) << "frame " << i << " after the cut";
+        EXPECT_LT(std::hypot(m.x - 150.0 - i, m.y - 110), 0.5) << i;
+    }
+}
