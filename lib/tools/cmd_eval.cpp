@@ -2,6 +2,7 @@
 // evaluation (Sec. IV): per-frame errors, Tables I and II, the error CDF (Fig. 9) as CSV and PNG,
 // the Wilcoxon tests, the filter rejection rate and a markdown report.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -187,7 +188,12 @@ int cmd_eval(int argc, char** argv) {
             run.reports.push_back(report_of(r, state));
             run.states.push_back(state);
             if (run.filter_counted) {
-                run.filter_all.add(trackers[k].detector_stats());
+                // A detection within the threshold of the truth: the detector accepted the marker.
+                const eval::TruthPoint& t = results.truth[static_cast<std::size_t>(frame)];
+                const eval::Report& rep = run.reports.back();
+                const bool marker_accepted = state == TrackState::Detected && t.present &&
+                                             std::hypot(rep.x - t.x, rep.y - t.y) <= results.threshold_px;
+                run.filter_all.add(trackers[k].detector_stats(), marker_accepted);
                 if (!marker_present) run.filter_marker_free.add(trackers[k].detector_stats());
             }
         }

@@ -4,8 +4,9 @@
 
 namespace whycomb::eval {
 
-void FilterTally::add(const DetectorStats& stats) {
+void FilterTally::add(const DetectorStats& stats, bool marker_accepted) {
     ++frames;
+    if (marker_accepted && stats.accepted > 0) ++accepted_marker;
     accepted += stats.accepted;
     rejected_inner_filter += stats.rejected_inner_filter;
     rejected_radius += stats.rejected_radius;
@@ -27,6 +28,12 @@ double share(std::int64_t part, const FilterTally& t) {
 
 double filter_rejection_rate(const FilterTally& t) {
     return share(t.rejected_inner_filter + t.rejected_radius + t.rejected_structure + t.rejected_code, t);
+}
+double false_detection_rejection_rate(const FilterTally& t) {
+    const std::int64_t rejected = t.rejected_inner_filter + t.rejected_radius + t.rejected_structure + t.rejected_code;
+    const std::int64_t false_reached = rejected + t.accepted - t.accepted_marker;
+    return false_reached == 0 ? std::numeric_limits<double>::quiet_NaN()
+                              : static_cast<double>(rejected) / static_cast<double>(false_reached);
 }
 double paper_filter_rejection_rate(const FilterTally& t) {
     return share(t.rejected_inner_filter + t.rejected_radius, t);

@@ -145,10 +145,11 @@ void write_filter(std::ostream& out, const EvalResults& r) {
         << percent(kPublishedInnerFilterRejection) << ", with the size check "
         << percent(kPublishedFilterRejection)
         << "); the marker-free frames are our closest equivalent, where every accepted candidate is "
-           "false.\n\n"
-        << "| Method | reached filters | inner filter | inner + radius | all filters | paper | all filters, "
-           "marker-free frames | false detections passed (marker-free frames) |\n"
-        << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+           "false. *False candidates* takes the true marker's acceptances (a detection within the "
+           "threshold of the truth) out of the whole sequence's count.\n\n"
+        << "| Method | reached filters | inner filter | inner + radius | all filters | all filters, false "
+           "candidates | paper | all filters, marker-free frames | false detections passed (marker-free frames) |\n"
+        << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     bool any = false;
     for (const MethodRun& m : r.methods) {
         if (!m.filter_counted) continue;
@@ -157,12 +158,13 @@ void write_filter(std::ostream& out, const EvalResults& r) {
         out << "| " << m.name << " | "
             << (f.accepted + f.rejected_inner_filter + f.rejected_radius + f.rejected_structure + f.rejected_code)
             << " | " << percent(inner_filter_rejection_rate(f)) << " | " << percent(paper_filter_rejection_rate(f))
-            << " | " << percent(filter_rejection_rate(f)) << " | " << percent(kPublishedFilterRejection) << " | "
+            << " | " << percent(filter_rejection_rate(f)) << " | " << percent(false_detection_rejection_rate(f))
+            << " | " << percent(kPublishedFilterRejection) << " | "
             << percent(filter_rejection_rate(m.filter_marker_free)) << " | " << m.filter_marker_free.accepted
             << " in " << m.filter_marker_free.frames_with_accepted << " of " << m.filter_marker_free.frames
             << " frames |\n";
     }
-    if (!any) out << "| (no method runs the detector on every frame) | | | | | | | |\n";
+    if (!any) out << "| (no method runs the detector on every frame) | | | | | | | | |\n";
     out << "\nThe convolution baseline stops running the detector after its first detection, so it has no "
            "per-frame detector counts.\n\n";
 }

@@ -78,7 +78,8 @@ void write_summary_csv(std::ostream& out, const EvalResults& r) {
     out << "method,threshold_px,";
     write_summary_columns(out);
     out << ",filter_rejection,inner_filter_rejection,filter_rejection_marker_free,"
-           "false_detections_marker_free,marker_free_frames_with_false_detection,ms_per_frame\n";
+           "false_detections_marker_free,marker_free_frames_with_false_detection,filter_rejection_false,"
+           "ms_per_frame\n";
     for (const MethodRun& m : r.methods) {
         out << m.name << ',' << cell(r.threshold_px, 2) << ',';
         write_summary_cells(out, m.summary);
@@ -87,9 +88,10 @@ void write_summary_csv(std::ostream& out, const EvalResults& r) {
                 << cell(inner_filter_rejection_rate(m.filter_all)) << ','
                 << cell(filter_rejection_rate(m.filter_marker_free)) << ','
                 << cell(m.filter_marker_free.accepted) << ','
-                << cell(m.filter_marker_free.frames_with_accepted);
+                << cell(m.filter_marker_free.frames_with_accepted) << ','
+                << cell(false_detection_rejection_rate(m.filter_all));
         else
-            out << ",,,,,";
+            out << ",,,,,,";
         out << ',' << cell(m.ms_per_frame(), 3) << '\n';
     }
 }

@@ -51,3 +51,27 @@ TEST(EvalFilter, UndefinedWhenNothingReachedTheFilters) {
     t.add(DetectorStats{});
     EXPECT_TRUE(std::isnan(filter_rejection_rate(t)));
 }
+
+// The true marker is no false detection: run 1 accepts the marker and a look-alike and removes 8,
+// run 2 accepts only the marker and removes 2, run 3 accepts one look-alike (no marker) and
+// removes 5. All candidates: removed 15 of 15 + 4 accepted = 78.9 %; false candidates: the two
+// marker acceptances taken out, 15 of 17 = 88.2 %.
+TEST(EvalFilter, FalseCandidateRateLeavesTheTrueMarkerOut) {
+    DetectorStats a, b, c;
+    a.accepted = 2;
+    a.rejected_inner_filter = 8;
+    b.accepted = 1;
+    b.rejected_code = 2;
+    c.accepted = 1;
+    c.rejected_profile = 5;
+    FilterTally t;
+    t.add(a, true);
+    t.add(b, true);
+    t.add(c, false);
+    EXPECT_EQ(t.accepted_marker, 2);
+    EXPECT_DOUBLE_EQ(filter_rejection_rate(t), 15.0 / 19.0);
+    EXPECT_DOUBLE_EQ(false_detection_rejection_rate(t), 15.0 / 17.0);
+    FilterTally none;
+    none.add(b, true);  // only the marker reached the filters besides what they removed
+    EXPECT_DOUBLE_EQ(false_detection_rejection_rate(none), 1.0);
+}
