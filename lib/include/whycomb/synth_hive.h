@@ -3,7 +3,7 @@
 // A sequence is a fixed comb (synth_comb.h) seen through glass by an infrared camera, with
 // worker bees walking over it and the queen, carrying a WhyCode marker on her thorax, walking
 // and turning slowly inside her court. Court bees crawl over her back and hide the marker
-// partly or fully; the glass fogs up and clears, carries smudges of wax, and parts of the comb
+// partly or fully, and give way when she walks; the glass fogs up and clears, carries smudges of wax, and parts of the comb
 // are out of focus. Every frame comes with the marker's true pose and the fraction of its disc
 // that no bee covers, computed from the same per-pixel opacities the bees are drawn with.
 //
