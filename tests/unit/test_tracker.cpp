@@ -34,19 +34,28 @@ struct Frame {
     double x, y;
 };
 
-Frame render(std::mt19937& rng, const Canvas& bg, double x, double y, double occluder_offset, double bee_length) {
-    Canvas c = bg;
+// The tests' marker: 22 px, turned by 0.3 rad.
+void draw_test_marker(Canvas& c, double x, double y, const MarkerLook& look = {}) {
     MarkerPose pose;
     pose.x = x;
     pose.y = y;
     pose.radius = 11;
     pose.angle = 0.3;
-    MarkerLook look;
     draw_marker(c, pose, look, 3);
-    if (bee_length > 0) draw_bee(c, x + occluder_offset, y, bee_length, 0.45 * bee_length, 0.2);
+}
+
+// The camera: a little defocus and sensor noise.
+Image8 photograph(Canvas c, std::mt19937& rng, double noise = 3) {
     gaussian_blur(c, 0.7);
-    add_noise(c, 3, rng);
-    return {to_image8(c), x, y};
+    add_noise(c, noise, rng);
+    return to_image8(c);
+}
+
+Frame render(std::mt19937& rng, const Canvas& bg, double x, double y, double occluder_offset, double bee_length) {
+    Canvas c = bg;
+    draw_test_marker(c, x, y);
+    if (bee_length > 0) draw_bee(c, x + occluder_offset, y, bee_length, 0.45 * bee_length, 0.2);
+    return {photograph(c, rng), x, y};
 }
 
 }  // namespace
@@ -221,12 +230,7 @@ TEST(Tracker, RefusesInvalidParameters) {
 namespace {
 
 // A plain textured frame: the view after a cut, without the marker.
-Image8 without_marker(std::mt19937& rng, const Canvas& bg) {
-    Canvas c = bg;
-    gaussian_blur(c, 0.7);
-    add_noise(c, 3, rng);
-    return to_image8(c);
-}
+Image8 without_marker(std::mt19937& rng, const Canvas& bg) { return photograph(bg, rng); }
 
 }  // namespace
 
@@ -267,29 +271,38 @@ TEST(Tracker, ACutToAnotherPlaceJumpsToTheMarkerInTheFirstFrame) {
     }
 }
 
-TEST(Tracker, FollowsTheQueensBodyWhileAWorkerHidesTheWholeMarker) {
-    std::mt19937 rng(33);
-    const Canvas comb = textured(240, 200, rng);
-    // The queen: a textured body under the marker that moves with it, over the static comb.
-    Canvas queen(120, 120, 80);
-    add_noise(queen, 50, rng);
-    gaussian_blur(queen, 1.5);
-    Tracker tracker;
-    auto frame = [&](int x, int y, double bee_offset, double bee_length) {
+namespace {
+
+// The queen of the body tests: a textured body under the marker, over the static comb, and a
+// dark worker over her at (bee_x, bee_y) when bee_length > 0.
+struct QueenScene {
+    Canvas comb, queen;
+    MarkerLook look;
+    QueenScene(std::mt19937& rng, int w, int h) : comb(textured(w, h, rng)), queen(120, 120, 80) {
+        add_noise(queen, 50, rng);
+        gaussian_blur(queen, 1.5);
+    }
+    Image8 frame(std::mt19937& rng, double x, double y, double bee_x, double bee_y, double bee_length) const {
         Canvas c = comb;
+        const int qx = static_cast<int>(std::lround(x)), qy = static_cast<int>(std::lround(y));
         for (int j = 0; j < queen.height; ++j)
             for (int i = 0; i < queen.width; ++i)
-                if (std::hypot(i - 60.0, j - 60.0) < 45) c.at(x - 60 + i, y - 60 + j) = queen.at(i, j);
-        MarkerPose pose;
-        pose.x = x;
-        pose.y = y;
-        pose.radius = 11;
-        pose.angle = 0.3;
-        draw_marker(c, pose, MarkerLook{}, 3);
-        if (bee_length > 0) draw_bee(c, x + bee_offset, y, bee_length, 0.45 * bee_length, 0.2);
-        gaussian_blur(c, 0.7);
-        add_noise(c, 3, rng);
-        return to_image8(c);
+                if (std::hypot(i - 60.0, j - 60.0) < 45) c.at(qx - 60 + i, qy - 60 + j) = queen.at(i, j);
+        draw_test_marker(c, x, y, look);
+        if (bee_length > 0) draw_bee(c, bee_x, bee_y, bee_length, 0.45 * bee_length, 0.2);
+        return photograph(c, rng);
+    }
+};
+
+}  // namespace
+
+TEST(Tracker, FollowsTheQueensBodyWhileAWorkerHidesTheWholeMarker) {
+    std::mt19937 rng(33);
+    // The queen: a textured body under the marker that moves with it, over the static comb.
+    const QueenScene scene(rng, 240, 200);
+    Tracker tracker;
+    auto frame = [&](int x, int y, double bee_offset, double bee_length) {
+        return scene.frame(rng, x, y, x + bee_offset, y, bee_length);
     };
     int x = 90, y = 100;
     for (int i = 0; i < 4; ++i) EXPECT_EQ(tracker.process(frame(++x, y, 0, 0).view()).markers.at(0).state, TrackState::Detected);
@@ -379,37 +392,6 @@ TEST(Tracker, ALostMarkerIsNotTakenBackByARingOfTheComb) {
     EXPECT_GE(lost, 40) << "the body may follow a vanished marker briefly, then it is lost";
 }
 
-namespace {
-
-// The queen of the body tests: a textured body under the marker, over the static comb, and a
-// dark worker over her at (bee_x, bee_y) when bee_length > 0.
-struct QueenScene {
-    Canvas comb, queen;
-    MarkerLook look;
-    QueenScene(std::mt19937& rng, int w, int h) : comb(textured(w, h, rng)), queen(120, 120, 80) {
-        add_noise(queen, 50, rng);
-        gaussian_blur(queen, 1.5);
-    }
-    Image8 frame(std::mt19937& rng, double x, double y, double bee_x, double bee_y, double bee_length) const {
-        Canvas c = comb;
-        const int qx = static_cast<int>(std::lround(x)), qy = static_cast<int>(std::lround(y));
-        for (int j = 0; j < queen.height; ++j)
-            for (int i = 0; i < queen.width; ++i)
-                if (std::hypot(i - 60.0, j - 60.0) < 45) c.at(qx - 60 + i, qy - 60 + j) = queen.at(i, j);
-        MarkerPose pose;
-        pose.x = x;
-        pose.y = y;
-        pose.radius = 11;
-        pose.angle = 0.3;
-        draw_marker(c, pose, look, 3);
-        if (bee_length > 0) draw_bee(c, bee_x, bee_y, bee_length, 0.45 * bee_length, 0.2);
-        gaussian_blur(c, 0.7);
-        add_noise(c, 3, rng);
-        return to_image8(c);
-    }
-};
-
-}  // namespace
 
 // A worker that settles on a resting queen hides the marker for as long as it sits there; her
 // surroundings stay where they were, and so does she: held at that place, not lost.
@@ -495,15 +477,8 @@ TEST(Tracker, ACutToAFoggierPlaceStillJumpsToTheMarker) {
     foggy.white = 175;  // 40 % of the clear print's contrast
     auto frame = [&](const Canvas& bg, const MarkerLook& look, double x, double y) {
         Canvas c = bg;
-        MarkerPose pose;
-        pose.x = x;
-        pose.y = y;
-        pose.radius = 11;
-        pose.angle = 0.3;
-        draw_marker(c, pose, look, 3);
-        gaussian_blur(c, 0.7);
-        add_noise(c, 2, rng);
-        return to_image8(c);
+        draw_test_marker(c, x, y, look);
+        return photograph(c, rng, 2);
     };
     for (int i = 0; i < 5; ++i)
         EXPECT_EQ(tracker.process(frame(here, clear, 60.0 + i, 70).view()).markers.at(0).state, TrackState::Detected);
