@@ -507,12 +507,13 @@ struct Tracker::Impl {
         // An edge found by the kernel alone takes a lost marker back only where it looks like
         // this marker's print at all: the comb holds ring-shaped edges that score like a half-hidden
         // marker for as long as one cares to look (it would be followed for hundreds of frames).
-        if (m.valid && fusion && lost && !looks_like_print(s, img, m)) m.valid = false;
+        const double print = m.valid && fusion && lost ? print_correlation(s, img, m) : 1.0;
+        if (m.valid && fusion && lost && print < kReacquireAppearance) m.valid = false;
         // After a cut the old position says little, and a worker crossing the queen looks like one
         // (her surroundings vanish): only a marker in plain view there is taken back by the kernel,
         // most of its edge seen and clearly its print; else the detector, which reads the code.
         if (fusion && lost && s.cut) {
-            if (!(m.valid && m.score >= kFarScore && looks_like_print(s, img, m, kCutAppearance))) {
+            if (!(m.valid && m.score >= kFarScore && print >= kCutAppearance)) {
                 set_lost(s);
                 return;
             }
@@ -581,14 +582,14 @@ struct Tracker::Impl {
         capture_body(s, img);
     }
 
-    // The appearance test (appearance.h) for a kernel match of a lost marker: the print of its
-    // code at its last size and orientation. Half hidden or turned, a marker still correlates
-    // clearly (0.24..0.78 where our sequences took one back); comb structures do not (<= 0).
-    bool looks_like_print(const Slot& s, const ImageView& img, const ConvMatch& m,
-                          double min_print = kReacquireAppearance) const {
+    // The appearance test (appearance.h) for a kernel match of a lost marker: its correlation
+    // with the print of its code at its last size and orientation, 1 when there is nothing to
+    // draw. Half hidden or turned, a marker still correlates clearly (0.24..0.78 where our
+    // sequences took one back); comb structures do not (<= 0).
+    double print_correlation(const Slot& s, const ImageView& img, const ConvMatch& m) const {
         Appearance a;
-        if (!print_match(img, s.conv.shape(), m.x, m.y, s.r.angle, s.r.id, a)) return true;  // nothing to draw
-        return a.print >= min_print;
+        if (!print_match(img, s.conv.shape(), m.x, m.y, s.r.angle, s.r.id, a)) return 1.0;
+        return a.print;
     }
 
     // Where a held marker's surroundings went since the last frame: computed once per frame,

@@ -392,7 +392,6 @@ TEST(Tracker, ALostMarkerIsNotTakenBackByARingOfTheComb) {
     EXPECT_GE(lost, 40) << "the body may follow a vanished marker briefly, then it is lost";
 }
 
-
 // A worker that settles on a resting queen hides the marker for as long as it sits there; her
 // surroundings stay where they were, and so does she: held at that place, not lost.
 TEST(Tracker, ARestingQueenStaysTrackedWhileAWorkerSitsOnHerMarker) {

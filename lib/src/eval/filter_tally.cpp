@@ -17,23 +17,24 @@ void FilterTally::add(const DetectorStats& stats, bool marker_accepted) {
 
 namespace {
 
-double share(std::int64_t part, const FilterTally& t) {
-    const std::int64_t reached =
-        t.rejected_inner_filter + t.rejected_radius + t.rejected_structure + t.rejected_code + t.accepted;
-    return reached == 0 ? std::numeric_limits<double>::quiet_NaN()
-                        : static_cast<double>(part) / static_cast<double>(reached);
+std::int64_t rejected(const FilterTally& t) {
+    return t.rejected_inner_filter + t.rejected_radius + t.rejected_structure + t.rejected_code;
 }
+
+double ratio(std::int64_t part, std::int64_t whole) {
+    return whole == 0 ? std::numeric_limits<double>::quiet_NaN()
+                      : static_cast<double>(part) / static_cast<double>(whole);
+}
+
+double share(std::int64_t part, const FilterTally& t) { return ratio(part, rejected(t) + t.accepted); }
 
 }  // namespace
 
 double filter_rejection_rate(const FilterTally& t) {
-    return share(t.rejected_inner_filter + t.rejected_radius + t.rejected_structure + t.rejected_code, t);
+    return share(rejected(t), t);
 }
 double false_detection_rejection_rate(const FilterTally& t) {
-    const std::int64_t rejected = t.rejected_inner_filter + t.rejected_radius + t.rejected_structure + t.rejected_code;
-    const std::int64_t false_reached = rejected + t.accepted - t.accepted_marker;
-    return false_reached == 0 ? std::numeric_limits<double>::quiet_NaN()
-                              : static_cast<double>(rejected) / static_cast<double>(false_reached);
+    return ratio(rejected(t), rejected(t) + t.accepted - t.accepted_marker);
 }
 double paper_filter_rejection_rate(const FilterTally& t) {
     return share(t.rejected_inner_filter + t.rejected_radius, t);
