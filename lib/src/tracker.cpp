@@ -72,6 +72,8 @@ struct Slot {
     int hidden_frames = 0;    // consecutive frames followed by the body alone
     double hide_x = 0, hide_y = 0;  // where the marker was when the body alone took over
     double hide_speed = 0;          // and how fast it moved then, px per frame (trail_speed())
+    double hide_vx = 0, hide_vy = 0;  // its velocity then (trail_velocity())
+    double body_along = 0;          // how far the body patch has moved that way since, px
     // The last reported positions (the paper's position buffer), newest at trail_x[trail_head].
     static constexpr int kTrail = 8;
     double trail_x[kTrail] = {}, trail_y[kTrail] = {};
@@ -85,10 +87,16 @@ struct Slot {
     // Mean speed over the buffer, px per frame: a partly hidden marker's position jitters by a
     // pixel or so, which the frame-to-frame velocity takes for motion.
     double trail_speed() const {
-        if (trail_count < 2) return 0;
+        double vx, vy;
+        trail_velocity(vx, vy);
+        return std::hypot(vx, vy);
+    }
+    void trail_velocity(double& vx, double& vy) const {
+        vx = vy = 0;
+        if (trail_count < 2) return;
         const int oldest = (trail_head - (trail_count - 1) + kTrail) % kTrail;
-        return std::hypot(trail_x[trail_head] - trail_x[oldest], trail_y[trail_head] - trail_y[oldest]) /
-               (trail_count - 1);
+        vx = (trail_x[trail_head] - trail_x[oldest]) / (trail_count - 1);
+        vy = (trail_y[trail_head] - trail_y[oldest]) / (trail_count - 1);
     }
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
 };
@@ -533,7 +541,9 @@ struct Tracker::Impl {
         if (s.hidden_frames == 0) {
             s.hide_x = px0;
             s.hide_y = py0;
-            s.hide_speed = s.trail_speed();
+            s.trail_velocity(s.hide_vx, s.hide_vy);
+            s.hide_speed = std::hypot(s.hide_vx, s.hide_vy);
+            s.body_along = 0;
         }
         const double body_moved = std::hypot(body.x - s.hide_x, body.y - s.hide_y);
         const bool was_resting = s.hide_speed <= kRestSpeedRadii * r;
@@ -554,6 +564,9 @@ struct Tracker::Impl {
         if (kernel_ok && m.score < kWeakKernel && body_ok && std::hypot(m.x - body.x, m.y - body.y) > kAgreeRadii * r)
             kernel_ok = false;
         if (!kernel_ok) {
+            // The patch was taken where she was last reported: this is its step since.
+            if (body.valid && s.hide_speed > 0)
+                s.body_along += ((body.x - px0) * s.hide_vx + (body.y - py0) * s.hide_vy) / s.hide_speed;
             if (body_ok) {
                 // No usable edge of the marker is left: follow the queen's body for a while. If she
                 // was resting and it stays where the marker vanished, that place is the better
@@ -568,6 +581,7 @@ struct Tracker::Impl {
                 capture_body(s, img);
                 return;
             }
+            if (coast(s, img, body, r)) return;
             set_lost(s);
             return;
         }
@@ -580,6 +594,29 @@ struct Tracker::Impl {
         s.lost_frames = 0;
         update_velocity(s, had_position, px0, py0);
         capture_body(s, img);
+    }
+
+    // A walking queen whose marker is wholly hidden walks on: carry her along the velocity she had
+    // when it vanished (the position buffer's mean), while her body patch keeps moving that way at
+    // half her pace or more. The patch lags her (the static comb and the bee over her hold it
+    // back); her heading errs less over a short walk. After kCoastRadii the estimate is a guess and
+    // she is lost there, the best place to leave a robot arm or the evaluation's carry-over.
+    // A slow or jittery trail (a partly hidden marker wanders by a pixel) is not a walk: a
+    // worker crawling over a still queen drags the patch along with it.
+    bool coast(Slot& s, const ImageView& img, const ConvMatch& body, double r) {
+        if (s.hide_speed < kWalkSpeedRadii * r || !body.valid || !s.body.captured()) return false;
+        const double n = s.hidden_frames + 1;
+        if (s.hide_speed * n > kCoastRadii * r) return false;
+        if (s.body_along + kPaceSlackPx < kPaceFraction * s.hide_speed * n) return false;
+        ++s.hidden_frames;
+        s.r.state = TrackState::Tracked;
+        s.r.x = s.hide_x + s.hide_vx * n;
+        s.r.y = s.hide_y + s.hide_vy * n;
+        s.r.confidence = kCoastConfidence * (1.0 - s.hide_speed * n / (kCoastRadii * r));
+        s.vx = s.hide_vx;
+        s.vy = s.hide_vy;
+        capture_body(s, img);
+        return true;
     }
 
     // The appearance test (appearance.h) for a kernel match of a lost marker: its correlation
@@ -633,6 +670,9 @@ struct Tracker::Impl {
     static constexpr double kRestSpeedRadii = 0.03; // per frame: slower than this is resting ...
     static constexpr double kPaceFraction = 0.5;    // ... else the body must move this share of her pace
     static constexpr double kPaceSlackPx = 1.0;
+    static constexpr double kWalkSpeedRadii = 0.1;  // per frame: a queen this fast walks on when hidden
+    static constexpr double kCoastRadii = 3.0;      // farthest she is carried along her heading
+    static constexpr double kCoastConfidence = 0.3;
 
     static constexpr double kReacquireMargin = 0.2;   // extra edge score to resume from lost ...
     static constexpr double kFaintReacquireMargin = 0.1;  // ... or this much amid the queen's body

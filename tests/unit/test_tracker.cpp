@@ -435,6 +435,38 @@ TEST(Tracker, AWalkingQueenIsNotHeldWhereAStillWorkerCoversHer) {
     EXPECT_GT(lost, 0) << "held under the worker all along";
 }
 
+// A queen walking 2 px per frame catches up with a large worker walking her way, which then keeps
+// nearly her pace and her whole marker hidden. Her body patch lags her but keeps moving her way:
+// she is carried on along her heading, within the 7-px threshold, for three radii of her walk,
+// then lost there rather than where the marker vanished.
+TEST(Tracker, AWalkingQueenIsCarriedOnWhileAWorkerWalkingWithHerHidesTheMarker) {
+    std::mt19937 rng(44);
+    const QueenScene scene(rng, 480, 200);
+    Tracker tracker;
+    const double y = 100, speed = 2.0, bee_length = 80;
+    double x = 70, bee_x = x + 75;  // a worker ahead of her, walking her way more slowly
+    for (int i = 0; i < 8; ++i, x += speed, bee_x += 0.8)
+        EXPECT_EQ(tracker.process(scene.frame(rng, x, y, bee_x, y, bee_length).view()).markers.at(0).state,
+                  TrackState::Detected);
+    int carried = 0;
+    double vanished_x = -1, last_x = -1;
+    for (int i = 0; i < 80; ++i, x += speed) {
+        // She catches up with it; once it covers her whole marker it keeps nearly her pace.
+        bee_x += bee_x - x > 25 ? 0.8 : 1.6;
+        const MarkerResult m = tracker.process(scene.frame(rng, x, y, bee_x, y, bee_length).view()).markers.at(0);
+        if (bee_x - x > 25) continue;  // not yet wholly covered
+        if (vanished_x < 0) vanished_x = x;
+        if (m.state == TrackState::Lost) continue;
+        ++carried;
+        last_x = m.x;
+        EXPECT_LT(std::hypot(m.x - x, m.y - y), 7.0) << "hidden frame " << i << ": beyond the 7-px threshold";
+        EXPECT_LT(m.confidence, 0.5) << "a position from her heading alone is a weak one";
+    }
+    // The kernel holds the marker's last faint edge up to 23 px on; the body alone would add 3 px.
+    EXPECT_GE(carried, 20);
+    EXPECT_GT(last_x - vanished_x, 4 * 11.0) << "the track ends well along her way";
+}
+
 // A worker crossing the queen replaces her surroundings as a cut would, and the track ends. When
 // the marker is back in plain view where it vanished the kernel takes it back, even where the
 // detector cannot see it (a leg across its core; here the detector's size range leaves it out).

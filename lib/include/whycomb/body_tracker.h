@@ -8,8 +8,9 @@
 // zero-mean normalised correlation, so fog and light changes drop out and the score is a
 // confidence. The patch drifts with a worker crawling over a still queen and lags a walking one,
 // so the tracker follows it only within half a marker radius of where the marker vanished, holds
-// a queen that was resting at that place, and gives up on a walking one whose patch falls behind
-// her pace. A cut to another part of the comb, or a camera
+// a queen that was resting at that place, gives up on a walking one whose patch falls behind
+// her pace, and carries a brisk walker on along her heading while the patch keeps moving her way
+// (tracker.cpp). A cut to another part of the comb, or a camera
 // move, replaces the patch's content at once: the same score tells the tracker that a held
 // position has gone stale.
 #pragma once
