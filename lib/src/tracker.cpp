@@ -598,16 +598,17 @@ struct Tracker::Impl {
 
     // A walking queen whose marker is wholly hidden walks on: carry her along the velocity she had
     // when it vanished (the position buffer's mean), while her body patch keeps moving that way at
-    // half her pace or more. The patch lags her (the static comb and the bee over her hold it
-    // back); her heading errs less over a short walk. After kCoastRadii the estimate is a guess and
-    // she is lost there, the best place to leave a robot arm or the evaluation's carry-over.
+    // two thirds of her pace or more. Behind a straight walk the patch kept 0.9-1.1 of it on our
+    // sequences; where she slowed or turned it fell to 0.5-0.6 and the heading had gone wrong by
+    // 8-12 px. After kCoastRadii the estimate is a guess and she is lost there, the best place to
+    // leave a robot arm or the evaluation's carry-over.
     // A slow or jittery trail (a partly hidden marker wanders by a pixel) is not a walk: a
     // worker crawling over a still queen drags the patch along with it.
     bool coast(Slot& s, const ImageView& img, const ConvMatch& body, double r) {
         if (s.hide_speed < kWalkSpeedRadii * r || !body.valid || !s.body.captured()) return false;
         const double n = s.hidden_frames + 1;
         if (s.hide_speed * n > kCoastRadii * r) return false;
-        if (s.body_along + kPaceSlackPx < kPaceFraction * s.hide_speed * n) return false;
+        if (s.body_along + kPaceSlackPx < kCoastPaceFraction * s.hide_speed * n) return false;
         ++s.hidden_frames;
         s.r.state = TrackState::Tracked;
         s.r.x = s.hide_x + s.hide_vx * n;
@@ -673,6 +674,7 @@ struct Tracker::Impl {
     static constexpr double kWalkSpeedRadii = 0.1;  // per frame: a queen this fast walks on when hidden
     static constexpr double kCoastRadii = 3.0;      // farthest she is carried along her heading
     static constexpr double kCoastConfidence = 0.3;
+    static constexpr double kCoastPaceFraction = 2.0 / 3;  // share of her pace the patch must keep
 
     static constexpr double kReacquireMargin = 0.2;   // extra edge score to resume from lost ...
     static constexpr double kFaintReacquireMargin = 0.1;  // ... or this much amid the queen's body
