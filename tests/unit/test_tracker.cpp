@@ -467,6 +467,31 @@ TEST(Tracker, AWalkingQueenIsCarriedOnWhileAWorkerWalkingWithHerHidesTheMarker) 
     EXPECT_GT(last_x - vanished_x, 4 * 11.0) << "the track ends well along her way";
 }
 
+// The same walk, but she stops a few frames after the worker covered her marker, and it stops
+// on her. Her body patch stops with her: she is no longer carried on, and no report strays
+// beyond the 7-px threshold from where she stands.
+TEST(Tracker, AQueenThatStopsUnderTheWorkerIsNotCarriedOn) {
+    std::mt19937 rng(44);
+    const QueenScene scene(rng, 480, 200);
+    Tracker tracker;
+    const double y = 100, bee_length = 80;
+    double x = 70, bee_x = x + 75, speed = 2.0;
+    for (int i = 0; i < 8; ++i, x += speed, bee_x += 0.8) tracker.process(scene.frame(rng, x, y, bee_x, y, bee_length).view());
+    int reports = 0;
+    for (int i = 0; i < 80; ++i) {
+        // Deep under the worker (the kernel has lost the marker's last edge) she stops.
+        if (bee_x - x <= 18) speed = 0;
+        x += speed;
+        bee_x += speed == 0 ? 0 : bee_x - x <= 25 ? 1.6 : 0.8;
+        const MarkerResult m = tracker.process(scene.frame(rng, x, y, bee_x, y, bee_length).view()).markers.at(0);
+        if (m.state == TrackState::Lost) continue;
+        ++reports;
+        EXPECT_LT(std::hypot(m.x - x, m.y - y), 7.0) << "frame " << i << (speed == 0 ? ", she stands" : "");
+    }
+    EXPECT_EQ(speed, 0.0) << "the worker must have covered her for this test to mean anything";
+    EXPECT_GT(reports, 20);
+}
+
 // A worker crossing the queen replaces her surroundings as a cut would, and the track ends. When
 // the marker is back in plain view where it vanished the kernel takes it back, even where the
 // detector cannot see it (a leg across its core; here the detector's size range leaves it out).
