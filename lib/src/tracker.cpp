@@ -563,6 +563,11 @@ struct Tracker::Impl {
         // onto the bee over her.
         if (kernel_ok && m.score < kWeakKernel && body_ok && std::hypot(m.x - body.x, m.y - body.y) > kAgreeRadii * r)
             kernel_ok = false;
+        // Nor does a faint edge count where her surroundings barely match any more: she may have
+        // left the view (a shot without her, the patch at 0.51), and a curled larva where her
+        // marker was scores as faintly (followed for 39 frames on falsepos seed 4).
+        if (kernel_ok && fusion && !lost && m.score < kWeakKernel && !(body.valid && body.score >= kFaintBodyScore))
+            kernel_ok = false;
         if (!kernel_ok) {
             // The patch was taken where she was last reported: this is its step since.
             if (body.valid && s.hide_speed > 0)
@@ -605,7 +610,8 @@ struct Tracker::Impl {
     // A slow or jittery trail (a partly hidden marker wanders by a pixel) is not a walk: a
     // worker crawling over a still queen drags the patch along with it.
     bool coast(Slot& s, const ImageView& img, const ConvMatch& body, double r) {
-        if (s.hide_speed < kWalkSpeedRadii * r || !body.valid || !s.body.captured()) return false;
+        if (s.hide_speed < kWalkSpeedRadii * r || !body.valid || body.score < kFaintBodyScore || !s.body.captured())
+            return false;
         const double n = s.hidden_frames + 1;
         if (s.hide_speed * n > kCoastRadii * r) return false;
         if (s.body_along + kPaceSlackPx < kCoastPaceFraction * s.hide_speed * n) return false;
@@ -665,6 +671,8 @@ struct Tracker::Impl {
     static constexpr double kWeakStepRadii = 0.5;   // ... and step no further from the prediction
     static constexpr double kBodyScore = 0.8;       // body match that follows a hidden marker
     static constexpr double kCutScore = 0.5;        // body match below which the scene changed
+    static constexpr double kFaintBodyScore = 0.6;  // below it a faint edge or a carried-on queen
+                                                    // no longer counts as hers
     static constexpr int kMaxHiddenFrames = 100;    // longest run followed by the body alone
     static constexpr double kBodyReachRadii = 0.5;  // farthest it follows her from where it began
     static constexpr double kRestRadii = 0.25;      // within it she rests where the marker vanished
