@@ -71,8 +71,8 @@ struct Slot {
     bool body_checked = false;
     int hidden_frames = 0;    // consecutive frames followed by the body alone
     double hide_x = 0, hide_y = 0;  // where the marker was when the body alone took over
-    double hide_speed = 0;          // and how fast it moved then, px per frame (trail_speed())
-    double hide_vx = 0, hide_vy = 0;  // its velocity then (trail_velocity())
+    double hide_vx = 0, hide_vy = 0;  // and its velocity then, px per frame (trail_velocity())
+    double hide_speed() const { return std::hypot(hide_vx, hide_vy); }
     double body_along = 0;          // how far the body patch has moved that way since, px
     // The last reported positions (the paper's position buffer), newest at trail_x[trail_head].
     static constexpr int kTrail = 8;
@@ -84,13 +84,8 @@ struct Slot {
         trail_y[trail_head] = y;
         trail_count = std::min(trail_count + 1, kTrail);
     }
-    // Mean speed over the buffer, px per frame: a partly hidden marker's position jitters by a
+    // Mean velocity over the buffer, px per frame: a partly hidden marker's position jitters by a
     // pixel or so, which the frame-to-frame velocity takes for motion.
-    double trail_speed() const {
-        double vx, vy;
-        trail_velocity(vx, vy);
-        return std::hypot(vx, vy);
-    }
     void trail_velocity(double& vx, double& vy) const {
         vx = vy = 0;
         if (trail_count < 2) return;
@@ -542,15 +537,14 @@ struct Tracker::Impl {
             s.hide_x = px0;
             s.hide_y = py0;
             s.trail_velocity(s.hide_vx, s.hide_vy);
-            s.hide_speed = std::hypot(s.hide_vx, s.hide_vy);
             s.body_along = 0;
         }
         const double body_moved = std::hypot(body.x - s.hide_x, body.y - s.hide_y);
-        const bool was_resting = s.hide_speed <= kRestSpeedRadii * r;
+        const bool was_resting = s.hide_speed() <= kRestSpeedRadii * r;
         // A queen that was walking when the marker vanished does not stop dead: surroundings that
         // stand still are a bee on top of her that does not move with her.
         const bool body_keeps_pace =
-            was_resting || body_moved + kPaceSlackPx >= kPaceFraction * s.hide_speed * (s.hidden_frames + 1);
+            was_resting || body_moved + kPaceSlackPx >= kPaceFraction * s.hide_speed() * (s.hidden_frames + 1);
         const bool body_ok = body.valid && body.score >= kBodyScore && s.hidden_frames < kMaxHiddenFrames &&
                              body_moved <= kBodyReachRadii * r && body_keeps_pace;
         if (body.valid && body.score < kCutScore) {
@@ -570,8 +564,8 @@ struct Tracker::Impl {
             kernel_ok = false;
         if (!kernel_ok) {
             // The patch was taken where she was last reported: this is its step since.
-            if (body.valid && s.hide_speed > 0)
-                s.body_along += ((body.x - px0) * s.hide_vx + (body.y - py0) * s.hide_vy) / s.hide_speed;
+            if (body.valid && s.hide_speed() > 0)
+                s.body_along += ((body.x - px0) * s.hide_vx + (body.y - py0) * s.hide_vy) / s.hide_speed();
             if (body_ok) {
                 // No usable edge of the marker is left: follow the queen's body for a while. If she
                 // was resting and it stays where the marker vanished, that place is the better
@@ -610,16 +604,16 @@ struct Tracker::Impl {
     // A slow or jittery trail (a partly hidden marker wanders by a pixel) is not a walk: a
     // worker crawling over a still queen drags the patch along with it.
     bool coast(Slot& s, const ImageView& img, const ConvMatch& body, double r) {
-        if (s.hide_speed < kWalkSpeedRadii * r || !body.valid || body.score < kFaintBodyScore || !s.body.captured())
+        if (s.hide_speed() < kWalkSpeedRadii * r || !body.valid || body.score < kFaintBodyScore || !s.body.captured())
             return false;
         const double n = s.hidden_frames + 1;
-        if (s.hide_speed * n > kCoastRadii * r) return false;
-        if (s.body_along + kPaceSlackPx < kCoastPaceFraction * s.hide_speed * n) return false;
+        if (s.hide_speed() * n > kCoastRadii * r) return false;
+        if (s.body_along + kPaceSlackPx < kCoastPaceFraction * s.hide_speed() * n) return false;
         ++s.hidden_frames;
         s.r.state = TrackState::Tracked;
         s.r.x = s.hide_x + s.hide_vx * n;
         s.r.y = s.hide_y + s.hide_vy * n;
-        s.r.confidence = kCoastConfidence * (1.0 - s.hide_speed * n / (kCoastRadii * r));
+        s.r.confidence = kCoastConfidence * (1.0 - s.hide_speed() * n / (kCoastRadii * r));
         s.vx = s.hide_vx;
         s.vy = s.hide_vy;
         capture_body(s, img);

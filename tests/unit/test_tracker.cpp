@@ -435,25 +435,41 @@ TEST(Tracker, AWalkingQueenIsNotHeldWhereAStillWorkerCoversHer) {
     EXPECT_GT(lost, 0) << "held under the worker all along";
 }
 
+namespace {
+
+// The queen of the next two tests walks 2 px per frame towards a large worker 75 px ahead that
+// walks her way at 0.8 px per frame; the first eight frames, the worker still well clear of her.
+struct QueenBehindAWorker {
+    std::mt19937 rng{44};
+    QueenScene scene{rng, 480, 200};
+    Tracker tracker;
+    static constexpr double y = 100, bee_length = 80;
+    double x = 70, bee_x = x + 75;
+    int detected_at_start = 0;
+    QueenBehindAWorker() {
+        for (int i = 0; i < 8; ++i, x += 2.0, bee_x += 0.8) detected_at_start += frame().state == TrackState::Detected;
+    }
+    MarkerResult frame() { return tracker.process(scene.frame(rng, x, y, bee_x, y, bee_length).view()).markers.at(0); }
+};
+
+}  // namespace
+
 // A queen walking 2 px per frame catches up with a large worker walking her way, which then keeps
 // nearly her pace and her whole marker hidden. Her body patch lags her but keeps moving her way:
 // she is carried on along her heading, within the 7-px threshold, for three radii of her walk,
 // then lost there rather than where the marker vanished.
 TEST(Tracker, AWalkingQueenIsCarriedOnWhileAWorkerWalkingWithHerHidesTheMarker) {
-    std::mt19937 rng(44);
-    const QueenScene scene(rng, 480, 200);
-    Tracker tracker;
-    const double y = 100, speed = 2.0, bee_length = 80;
-    double x = 70, bee_x = x + 75;  // a worker ahead of her, walking her way more slowly
-    for (int i = 0; i < 8; ++i, x += speed, bee_x += 0.8)
-        EXPECT_EQ(tracker.process(scene.frame(rng, x, y, bee_x, y, bee_length).view()).markers.at(0).state,
-                  TrackState::Detected);
+    QueenBehindAWorker walk;
+    double& x = walk.x;
+    double& bee_x = walk.bee_x;
+    const double y = walk.y;
+    EXPECT_EQ(walk.detected_at_start, 8);
     int carried = 0;
     double vanished_x = -1, last_x = -1;
-    for (int i = 0; i < 80; ++i, x += speed) {
+    for (int i = 0; i < 80; ++i, x += 2.0) {
         // She catches up with it; once it covers her whole marker it keeps nearly her pace.
         bee_x += bee_x - x > 25 ? 0.8 : 1.6;
-        const MarkerResult m = tracker.process(scene.frame(rng, x, y, bee_x, y, bee_length).view()).markers.at(0);
+        const MarkerResult m = walk.frame();
         if (bee_x - x > 25) continue;  // not yet wholly covered
         if (vanished_x < 0) vanished_x = x;
         if (m.state == TrackState::Lost) continue;
@@ -471,19 +487,18 @@ TEST(Tracker, AWalkingQueenIsCarriedOnWhileAWorkerWalkingWithHerHidesTheMarker) 
 // on her. Her body patch stops with her: she is no longer carried on, and no report strays
 // beyond the 7-px threshold from where she stands.
 TEST(Tracker, AQueenThatStopsUnderTheWorkerIsNotCarriedOn) {
-    std::mt19937 rng(44);
-    const QueenScene scene(rng, 480, 200);
-    Tracker tracker;
-    const double y = 100, bee_length = 80;
-    double x = 70, bee_x = x + 75, speed = 2.0;
-    for (int i = 0; i < 8; ++i, x += speed, bee_x += 0.8) tracker.process(scene.frame(rng, x, y, bee_x, y, bee_length).view());
+    QueenBehindAWorker walk;
+    double& x = walk.x;
+    double& bee_x = walk.bee_x;
+    const double y = walk.y;
+    double speed = 2.0;
     int reports = 0;
     for (int i = 0; i < 80; ++i) {
         // Deep under the worker (the kernel has lost the marker's last edge) she stops.
         if (bee_x - x <= 18) speed = 0;
         x += speed;
         bee_x += speed == 0 ? 0 : bee_x - x <= 25 ? 1.6 : 0.8;
-        const MarkerResult m = tracker.process(scene.frame(rng, x, y, bee_x, y, bee_length).view()).markers.at(0);
+        const MarkerResult m = walk.frame();
         if (m.state == TrackState::Lost) continue;
         ++reports;
         EXPECT_LT(std::hypot(m.x - x, m.y - y), 7.0) << "frame " << i << (speed == 0 ? ", she stands" : "");
