@@ -753,8 +753,7 @@ void install_properties(GObjectClass* gobject_class) {
             "min-rim", "Minimum sticker rim",
             "Step from the sticker's paper to the darker thorax around it, in units of the print's "
             "contrast, that a detection needs to start or move a track: comb cells that pass every "
-            "other test have none. 0 for markers printed on a larger white sheet (a very clear "
-            "print needs none anyway)",
+            "other test have none. 0 for markers printed on a larger white sheet",
             0, 2, d.min_rim_step, kLive));
     g_object_class_install_property(
         gobject_class, PROP_MAX_RADIUS,

@@ -63,6 +63,8 @@ struct Slot {
     double quality = 0;       // how clearly the marker itself reads (quality()), slowly decaying max,
                               // relaxed while the marker is lost (the light may change meanwhile)
     double peak_quality = 0;  // the same, not relaxed: what a replacement must beat
+    double best_print = NAN;  // the most its print has looked like the ideal one (appearance.h),
+                              // measured where a track starts or jumps and in full-frame searches
     ConvTracker conv;         // the paper's intensity kernel (the convolution baseline)
     EdgeRingTracker edge;     // the occlusion-robust edge kernel (the fusion)
     int lost_frames = 0;      // consecutive lost frames: how long since it was last seen
@@ -110,6 +112,8 @@ struct Tracker::Impl {
     std::vector<SearchHint> hints;
     mutable std::vector<Detection> dets;  // this frame's; their appearance is measured on demand
     std::vector<char> used;
+    bool searched_whole_frame = false;  // this frame's detections come from the whole frame
+    std::vector<std::size_t> ranked;  // start_tracks()' candidates
 
     explicit Impl(const TrackerParams& params)
         : p(checked(params)), detector(detector_params(p)), necklace(p.detector.bits, p.detector.min_hamming) {
@@ -178,7 +182,7 @@ struct Tracker::Impl {
     static constexpr double kReplaceQuality = 2.0;  // a far better reading replaces a followed one
     static constexpr int kTeleportFrames = 1;       // frames without a detection before a jump
 
-    void accept_detection(Slot& s, int slot_index, const Detection& d, const ImageView& img, bool jump) {
+    void accept_detection(Slot& s, int slot_index, Detection& d, const ImageView& img, bool jump) {
         // After a jump the old position says nothing about the motion.
         const bool had_position = s.active && s.r.state != TrackState::Lost && !jump;
         const double px = s.r.x, py = s.r.y;
@@ -201,6 +205,9 @@ struct Tracker::Impl {
         // After a jump the light is another place's: the reading starts afresh.
         s.quality = jump ? quality(d) : std::max(quality(d), kQualityDecay * s.quality);
         s.peak_quality = std::max(quality(d), kQualityDecay * s.peak_quality);
+        if (std::isnan(d.appearance) && searched_whole_frame && p.method == Method::WhyComb) measure_appearance(d, img);
+        if (jump) s.best_print = d.appearance;
+        else if (d.appearance > s.best_print || std::isnan(s.best_print)) s.best_print = d.appearance;
         s.lost_frames = 0;
         update_velocity(s, had_position, px, py);
         // Each accepted detection re-initialises the convolution kernel (paper Fig. 7); the
@@ -260,7 +267,7 @@ struct Tracker::Impl {
         Detection& d = dets[k];
         if (std::isnan(d.appearance) && frame_image) measure_appearance(d, *frame_image);
         if (!(d.appearance >= p.min_appearance)) return false;
-        return d.rim_step >= p.min_rim_step || d.appearance >= kClearPrint;
+        return p.min_rim_step <= 0 || d.rim_step >= p.min_rim_step;
     }
 
     // Appearance and rim of a detection (appearance.h), when the detector left them out.
@@ -337,7 +344,6 @@ struct Tracker::Impl {
     }
 
     static constexpr int kQuickLookPasses = 2;         // thresholds of the look after a local miss
-    static constexpr double kClearPrint = 0.95;          // appearance that needs no sticker rim
     static constexpr double kHoldScore = 0.5;           // kernel score that defers a jump a frame
 
     const FrameResult& process(const ImageView& img) {
@@ -367,6 +373,7 @@ struct Tracker::Impl {
         for (Slot& s : slots) s.body_checked = false;
 
         dets.clear();
+        searched_whole_frame = false;
         const bool use_detector = p.method != Method::Convolution || !all_active;
         if (use_detector && !img.empty()) {
             // While every followed marker is held, a local search suffices; the whole frame is
@@ -378,6 +385,7 @@ struct Tracker::Impl {
                             return s.active && s.r.state == TrackState::Lost;
                         });
             detector.detect(img, hints, dets, full);
+            searched_whole_frame = full;
             // The local search found nothing for a followed marker: it is hidden, or the view was
             // cut or moved and the marker is elsewhere. Look at the whole frame before the kernel
             // holds a position that may be stale; in earnest when the queen's surroundings
@@ -389,8 +397,10 @@ struct Tracker::Impl {
                 const ConvMatch& b = body_match(s, img);
                 if (s.body.captured() && !(b.valid && b.score >= kCutScore)) scene_changed = true;
             }
-            if (!full && p.method == Method::WhyComb && missed)
+            if (!full && p.method == Method::WhyComb && missed) {
                 detector.detect(img, hints, dets, true, scene_changed ? p.detector.threshold_attempts : kQuickLookPasses);
+                searched_whole_frame = true;
+            }
         }
         used.assign(dets.size(), 0);
 
@@ -421,22 +431,10 @@ struct Tracker::Impl {
             }
             track_without_detection(s, img);
         }
-        // Free slots take the best remaining detections (a target ID must match when known).
-        for (std::size_t si = 0; si < slots.size(); ++si) {
-            if (slots[si].active) continue;
-            int best = -1;
-            double best_q = -1;
-            for (std::size_t k = 0; k < dets.size(); ++k) {
-                if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
-                if (p.method == Method::WhyComb && !acquirable(k)) continue;
-                const double q = quality(dets[k]);
-                if (q > best_q) { best_q = q; best = static_cast<int>(k); }
-            }
-            if (best < 0) break;
-            used[static_cast<std::size_t>(best)] = 1;
-            slots[si].r = MarkerResult{};
-            accept_detection(slots[si], static_cast<int>(si), dets[static_cast<std::size_t>(best)], img, true);
-        }
+        // Free slots start tracks: the baselines' on the detections that read best, the fusion's
+        // only on those that stand out.
+        if (p.method == Method::WhyComb) start_tracks(img);
+        else start_tracks_on_best(img);
         // A slot that started on a look-alike (the marker hidden in the first frames) must not
         // keep it: a detection that reads far better than what a slot follows takes the slot.
         for (std::size_t k = 0; k < dets.size(); ++k) {
@@ -446,8 +444,14 @@ struct Tracker::Impl {
             for (Slot& s : slots)
                 if (s.active && (!weakest || s.peak_quality < weakest->peak_quality)) weakest = &s;
             // Against the best the slot's marker ever read (not what it must read after a loss):
-            // a comb cell does not replace a marker that went missing for a while.
-            if (!weakest || !(quality(dets[k]) > kReplaceQuality * weakest->peak_quality)) continue;
+            // a comb cell does not replace a marker that went missing for a while. Nor does it
+            // replace one by reading somewhat better where it looks less like the print: a
+            // larva followed from the start gives way to the queen at 1.7 times its reading.
+            if (!weakest) continue;
+            const double q = quality(dets[k]);
+            const bool far_better = q > kReplaceQuality * weakest->peak_quality;
+            const bool better_print = q > kStandOut * weakest->peak_quality && dets[k].appearance > weakest->best_print;
+            if (!far_better && !better_print) continue;
             used[k] = 1;
             const int index = weakest->r.slot;
             *weakest = Slot{};
@@ -462,6 +466,56 @@ struct Tracker::Impl {
         frame_image = nullptr;
         return result;
     }
+
+    // Free slots take the best remaining detections (a target ID must match when known).
+    void start_tracks_on_best(const ImageView& img) {
+        for (std::size_t si = 0; si < slots.size(); ++si) {
+            if (slots[si].active) continue;
+            int best = -1;
+            double best_q = -1;
+            for (std::size_t k = 0; k < dets.size(); ++k) {
+                if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
+                const double q = quality(dets[k]);
+                if (q > best_q) { best_q = q; best = static_cast<int>(k); }
+            }
+            if (best < 0) break;
+            used[static_cast<std::size_t>(best)] = 1;
+            slots[si].r = MarkerResult{};
+            accept_detection(slots[si], static_cast<int>(si), dets[static_cast<std::size_t>(best)], img, true);
+        }
+    }
+
+    // Free slots start on the detections that stand out from the frame's other print-like ones:
+    // ranked by how well they read, the top ones above the first clear gap (kStandOut). With the
+    // queen hidden, a ring of debris and a larva in its cell read alike, and neither starts a
+    // track; she reads far better than either once she shows. Those above the gap start a track
+    // when they also pass the acquisition test (a look-alike may still rank among them).
+    void start_tracks(const ImageView& img) {
+        const auto free = static_cast<std::size_t>(
+            std::count_if(slots.begin(), slots.end(), [](const Slot& s) { return !s.active; }));
+        if (free == 0) return;
+        ranked.clear();
+        for (std::size_t k = 0; k < dets.size(); ++k) {
+            if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
+            if (std::isnan(dets[k].appearance)) measure_appearance(dets[k], img);
+            if (dets[k].appearance >= p.min_appearance) ranked.push_back(k);
+        }
+        std::sort(ranked.begin(), ranked.end(),
+                  [&](std::size_t a, std::size_t b) { return quality(dets[a]) > quality(dets[b]); });
+        std::size_t above = std::min(free, ranked.size());
+        const auto q = [&](std::size_t i) { return i < ranked.size() ? quality(dets[ranked[i]]) : 0.0; };
+        while (above > 0 && !(q(above - 1) >= kStandOut * q(above))) --above;
+        std::size_t si = 0;
+        for (std::size_t i = 0; i < above; ++i) {
+            const std::size_t k = ranked[i];
+            if (!acquirable(k)) continue;
+            while (slots[si].active) ++si;
+            used[k] = 1;
+            slots[si].r = MarkerResult{};
+            accept_detection(slots[si], static_cast<int>(si), dets[k], img, true);
+        }
+    }
+    static constexpr double kStandOut = 1.25;  // reading of the last one started over the next
 
     void track_without_detection(Slot& s, const ImageView& img) {
         const double px0 = s.r.x, py0 = s.r.y;

@@ -559,3 +559,110 @@ TEST(Tracker, ACutToAFoggierPlaceStillJumpsToTheMarker) {
         EXPECT_LT(std::hypot(m.x - 150.0 - i, m.y - 110), 0.5) << i;
     }
 }
+
+namespace {
+
+// A queen hidden under a worker at (90, 100) as tracking begins, and beside her one or two
+// look-alikes of her size, printed at half her contrast like the comb's rings: a ring of debris
+// on a bright cell wall (no sticker rim), a larva in a dark cell (a rim), or both.
+struct HiddenQueenAmongLookAlikes {
+    std::mt19937 rng{45};
+    QueenScene scene{rng, 360, 200};
+    static constexpr double x = 90, y = 100, larva_x = 250, larva_y = 140;
+    HiddenQueenAmongLookAlikes(bool debris, bool larva) {
+        MarkerLook faint;
+        faint.black = 85;
+        faint.white = 185;
+        faint.paper_margin = false;
+        if (debris) look_alike(250, 60, 200, faint);
+        faint.paper_margin = true;
+        if (larva) look_alike(larva_x, larva_y, 40, faint);
+    }
+    // A look-alike in a cell of grey `cell`; `blur` px softens its edges, as a larva's are.
+    void look_alike(double cx, double cy, float cell, const MarkerLook& look, double blur = 0) {
+        Canvas c = scene.comb;
+        for (int j = 0; j < c.height; ++j)
+            for (int i = 0; i < c.width; ++i)
+                if (std::hypot(i - cx, j - cy) < 20) c.at(i, j) = cell;
+        MarkerPose pose;
+        pose.x = cx, pose.y = cy, pose.radius = 11, pose.angle = 1.0;
+        draw_marker(c, pose, look, 3);
+        gaussian_blur(c, blur);
+        for (int j = 0; j < c.height; ++j)
+            for (int i = 0; i < c.width; ++i)
+                if (std::hypot(i - cx, j - cy) < 20) scene.comb.at(i, j) = c.at(i, j);
+    }
+    Image8 hidden() { return scene.frame(rng, x, y, x, y, 60); }
+    Image8 shown() { return scene.frame(rng, x, y, 0, 0, 0); }
+};
+
+// Thirty frames with the queen hidden: the fusion reports nothing; the detector alone reports
+// look-alikes (returned, so that the test means something). Then the worker leaves her: found.
+int expect_no_track_until_the_queen_shows(HiddenQueenAmongLookAlikes& hive) {
+    TrackerParams whycode;
+    whycode.method = Method::WhyCode;
+    Tracker detector_only(whycode), fusion;
+    int look_alike_reports = 0;
+    for (int i = 0; i < 30; ++i) {
+        const Image8 img = hive.hidden();
+        for (const MarkerResult& m : detector_only.process(img.view()).markers)
+            look_alike_reports += m.state != TrackState::Lost && std::hypot(m.x - hive.x, m.y - hive.y) > 20;
+        for (const MarkerResult& m : fusion.process(img.view()).markers)
+            EXPECT_EQ(m.state, TrackState::Lost) << "frame " << i << ": a track on a look-alike at (" << m.x << ", " << m.y << ")";
+    }
+    for (int i = 0; i < 5; ++i) {
+        const FrameResult& r = fusion.process(hive.shown().view());
+        EXPECT_EQ(r.markers.size(), 1u) << "frame " << i;
+        if (r.markers.empty()) continue;
+        EXPECT_EQ(r.markers[0].state, TrackState::Detected) << "frame " << i;
+        EXPECT_LT(std::hypot(r.markers[0].x - hive.x, r.markers[0].y - hive.y), 1.0) << "frame " << i;
+    }
+    return look_alike_reports;
+}
+
+}  // namespace
+
+// A look-alike followed from the start is kept for as long as the queen stays away, and it reads
+// too little worse than her to be replaced when she shows (4000x3000 seed 7). A ring on the
+// comb shows no sticker rim, however clearly it reads like her print: it starts no track.
+TEST(Tracker, AClearRingOfDebrisStartsNoTrackWhileTheQueenIsHidden) {
+    HiddenQueenAmongLookAlikes hive(true, false);
+    EXPECT_GE(expect_no_track_until_the_queen_shows(hive), 25);
+}
+
+// A larva in a dark cell shows a rim; beside the ring of debris, it does not stand out: two
+// look-alikes that read alike start no track. She reads far better than both.
+TEST(Tracker, LookAlikesThatReadAlikeStartNoTrackWhileTheQueenIsHidden) {
+    HiddenQueenAmongLookAlikes hive(true, true);
+    EXPECT_GE(expect_no_track_until_the_queen_shows(hive), 25);
+}
+
+// A larva alone in view while the queen is hidden stands out and starts the track. Once she
+// shows, she reads 1.65 times as well and looks more like the print than it ever did (its
+// edges are soft): she takes the track at the next full-frame search, though she does not read
+// twice as well.
+TEST(Tracker, ALarvaFollowedWhileTheQueenWasHiddenGivesWayToHer) {
+    HiddenQueenAmongLookAlikes hive(false, false);
+    MarkerLook larva;
+    larva.black = 35;
+    larva.white = 215;
+    hive.look_alike(hive.larva_x, hive.larva_y, 40, larva, 1.5);
+    Tracker tracker;
+    int on_larva = 0;
+    for (int i = 0; i < 10; ++i)
+        for (const MarkerResult& m : tracker.process(hive.hidden().view()).markers)
+            on_larva += m.state != TrackState::Lost && std::hypot(m.x - hive.larva_x, m.y - hive.larva_y) < 2;
+    EXPECT_EQ(on_larva, 10) << "the larva must start the track for this test to mean anything";
+    const int rescan = TrackerParams{}.rescan_interval;
+    int first_on_her = -1;
+    for (int i = 0; i < 2 * rescan; ++i) {
+        const MarkerResult m = tracker.process(hive.shown().view()).markers.at(0);
+        const bool on_her = m.state == TrackState::Detected && std::hypot(m.x - hive.x, m.y - hive.y) < 1.0;
+        if (on_her && first_on_her < 0) first_on_her = i;
+        if (first_on_her >= 0) {
+            EXPECT_TRUE(on_her) << "frame " << i << " after she showed";
+        }
+    }
+    EXPECT_GE(first_on_her, 0);
+    EXPECT_LE(first_on_her, rescan) << "she waited for more than one full-frame search";
+}

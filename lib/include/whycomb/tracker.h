@@ -71,9 +71,9 @@ struct TrackerParams {
     // (after a loss, a cut or a camera move), where a look-alike is likelier than the marker
     // (appearance.h). min_appearance: correlation with the ideal print of the read code.
     // min_rim_step: the step from the sticker's paper to the queen's darker thorax, in units of
-    // the print's contrast; comb cells that pass every other test give none. A marker seen
-    // very clearly (appearance >= 0.95, e.g. printed on a larger white sheet) needs no rim;
-    // 0 turns the rim test off. Detections next to a held marker need neither.
+    // the print's contrast; comb cells that pass every other test give none, however clearly
+    // they read; 0 turns the rim test off (markers printed on a larger white sheet). Detections
+    // next to a held marker need neither.
     double min_appearance = 0.8;
     double min_rim_step = 0.15;
 };
