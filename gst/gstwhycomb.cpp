@@ -761,7 +761,8 @@ void install_properties(GObjectClass* gobject_class) {
             "max-radius", "Maximum radius",
             "Largest marker radius considered, in px; 0 = no limit. In a hive, about 1.5 times the "
             "marker's radius rejects comb cells (twice the marker) before any other test and "
-            "bounds the work spent on large dark regions",
+            "bounds the work spent on large dark regions; without it the tracker tells cells by "
+            "the comb lattice around them",
             0, kMaxRadiusPx, d.detector.max_radius, kLive));
     g_object_class_install_property(
         gobject_class, PROP_THRESHOLD_ATTEMPTS,

@@ -14,6 +14,7 @@ whycomb_sources = files(
   'src/marker_renderer.cpp',
   'src/conv_tracker.cpp',
   'src/edge_tracker.cpp',
+  'src/comb_lattice.cpp',
   'src/tracker.cpp',
   'src/marker_generator.cpp',
 )

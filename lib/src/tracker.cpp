@@ -2,6 +2,7 @@
 
 #include "whycomb/appearance.h"
 #include "whycomb/body_tracker.h"
+#include "whycomb/comb_lattice.h"
 #include "whycomb/conv_tracker.h"
 #include "whycomb/edge_tracker.h"
 #include "whycomb/necklace.h"
@@ -111,6 +112,7 @@ struct Tracker::Impl {
     int width = 0, height = 0;
     std::vector<SearchHint> hints;
     mutable std::vector<Detection> dets;  // this frame's; their appearance is measured on demand
+    mutable std::vector<double> lattice_of;  // own_size_lattice() of each, measured on demand
     std::vector<char> used;
     bool searched_whole_frame = false;  // this frame's detections come from the whole frame
     std::vector<std::size_t> ranked;  // start_tracks()' candidates
@@ -267,7 +269,16 @@ struct Tracker::Impl {
         Detection& d = dets[k];
         if (std::isnan(d.appearance) && frame_image) measure_appearance(d, *frame_image);
         if (!(d.appearance >= p.min_appearance)) return false;
-        return p.min_rim_step <= 0 || d.rim_step >= p.min_rim_step;
+        if (!(p.min_rim_step <= 0 || d.rim_step >= p.min_rim_step)) return false;
+        return !comb_cell(k);
+    }
+
+    // Whether a detection is one of the comb's cells, with a larva that reads like a print of
+    // twice the marker's size (comb_lattice.h).
+    bool comb_cell(std::size_t k) const {
+        if (std::isnan(lattice_of[k]) && frame_image)
+            lattice_of[k] = own_size_lattice(*frame_image, dets[k].x, dets[k].y, dets[k].radius());
+        return lattice_of[k] >= kCombCellLattice;
     }
 
     // Appearance and rim of a detection (appearance.h), when the detector left them out.
@@ -403,6 +414,7 @@ struct Tracker::Impl {
             }
         }
         used.assign(dets.size(), 0);
+        lattice_of.assign(dets.size(), NAN);
 
         // Associate detections with slots: by ID when both are known, then by appearance (a
         // marker keeps its size and its print contrast), then the nearest within the motion gate.
@@ -439,7 +451,6 @@ struct Tracker::Impl {
         // keep it: a detection that reads far better than what a slot follows takes the slot.
         for (std::size_t k = 0; k < dets.size(); ++k) {
             if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
-            if (p.method == Method::WhyComb && !acquirable(k)) continue;
             Slot* weakest = nullptr;
             for (Slot& s : slots)
                 if (s.active && (!weakest || s.peak_quality < weakest->peak_quality)) weakest = &s;
@@ -450,7 +461,9 @@ struct Tracker::Impl {
             if (!weakest) continue;
             const double q = quality(dets[k]);
             const bool far_better = q > kReplaceQuality * weakest->peak_quality;
-            const bool better_print = q > kStandOut * weakest->peak_quality && dets[k].appearance > weakest->best_print;
+            if (!far_better && !(q > kStandOut * weakest->peak_quality)) continue;
+            if (p.method == Method::WhyComb && !acquirable(k)) continue;
+            const bool better_print = dets[k].appearance > weakest->best_print;
             if (!far_better && !better_print) continue;
             used[k] = 1;
             const int index = weakest->r.slot;
@@ -498,7 +511,7 @@ struct Tracker::Impl {
         for (std::size_t k = 0; k < dets.size(); ++k) {
             if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
             if (std::isnan(dets[k].appearance)) measure_appearance(dets[k], img);
-            if (dets[k].appearance >= p.min_appearance) ranked.push_back(k);
+            if (dets[k].appearance >= p.min_appearance && !comb_cell(k)) ranked.push_back(k);
         }
         std::sort(ranked.begin(), ranked.end(),
                   [&](std::size_t a, std::size_t b) { return quality(dets[a]) > quality(dets[b]); });

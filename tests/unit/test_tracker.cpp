@@ -334,8 +334,10 @@ TEST(Tracker, FollowsTheQueensBodyWhileAWorkerHidesTheWholeMarker) {
 
 // Comb cells and debris that pass every detector test (a 2-bit code has a single ID: its
 // "teeth" are only which half of the annulus is brighter) must not start a track: they lack
-// the printed marker's appearance and the sticker's edge (appearance.h). A hive sequence whose
-// queen carries no marker, through the infrared optics of the falsepos preset.
+// the printed marker's appearance or the sticker's edge (appearance.h), and whole cells with a
+// larva, which have both at twice the marker's size, sit in a lattice of their own size
+// (comb_lattice.h). A hive sequence whose queen carries no marker, through the infrared optics
+// of the falsepos preset, with the tracker's defaults.
 TEST(Tracker, LookAlikesInAHiveWithoutTheMarkerDoNotStartATrack) {
     synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::FalsePos);
     cfg.width = 800;
@@ -344,10 +346,7 @@ TEST(Tracker, LookAlikesInAHiveWithoutTheMarkerDoNotStartATrack) {
     cfg.seed = 7;
     cfg.scenario.no_marker = 1.0;
     synth::HiveSequence hive(cfg);
-    // Set up for the hive's 22-px marker: max-radius at 1.5 times its radius keeps out whole cells
-    // with a larva (twice the marker, docs/element.md); the look-alikes of its size remain.
     TrackerParams whycomb;
-    whycomb.detector.max_radius = 16;
     TrackerParams whycode = whycomb;
     whycode.method = Method::WhyCode;
     Tracker detector_only(whycode), fusion(whycomb);
