@@ -261,10 +261,11 @@ struct Tracker::Impl {
         return p.max_speed > 0 ? gate + p.max_speed * r * s.lost_frames : 1e300;
     }
 
-    // Whether a detection may start or move a track on its own: it must look like the print
-    // (appearance.h), not only pass the segment and code tests a look-alike may pass.
     double far_quality() const { return p.method == Method::WhyComb ? kFarQuality : kFarQualityDetectorOnly; }
 
+    // Whether a detection may start or move a track on its own: it must look like the print
+    // (appearance.h), not only pass the segment and code tests a look-alike may pass, show the
+    // sticker's rim, and not be a whole comb cell.
     bool acquirable(std::size_t k) const {
         Detection& d = dets[k];
         if (std::isnan(d.appearance) && frame_image) measure_appearance(d, *frame_image);

@@ -3,6 +3,7 @@
 // comparison), the detector's local search from the last position, and a full-frame search.
 // Usage: tracker_speed [width height]   (prints a markdown table; docs/evaluation.md)
 #include "whycomb/appearance.h"
+#include "whycomb/comb_lattice.h"
 #include "whycomb/body_tracker.h"
 #include "whycomb/circle_detector.h"
 #include "whycomb/conv_tracker.h"
@@ -93,6 +94,8 @@ int main(int argc, char** argv) {
                 time_ms([&] { body.match(view, d.x + 1, d.y - 1, shift); }, 200));
     std::printf("| appearance and rim of one detection (ours, acquisition test) | %.4f | |\n",
                 time_ms([&] { appearance_match(view, at, d.angle, MarkerFamily::WhyCode, 2, 1); }, 2000));
+    std::printf("| comb-cell lattice of one detection (ours, acquisition test) | %.3f | |\n",
+                time_ms([&] { own_size_lattice(view, d.x, d.y, d.radius()); }, 200));
     const double near_ms = time_ms([&] { det.detect(view, {hint}, out, false); }, 200);
     std::printf("| detector from the last position | %.3f | %lld |\n", near_ms,
                 static_cast<long long>(det.stats().pixels_classified));
