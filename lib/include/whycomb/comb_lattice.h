@@ -16,7 +16,7 @@ namespace whycomb {
 double own_size_lattice(const ImageView& img, double x, double y, double radius);
 
 // From that score on a detection is taken for a comb cell: over our hive sequences queens'
-// markers gave at most 0.13, whole cells with a larva 0.2-0.54.
+// markers gave at most 0.13, whole cells with a larva 0.22-0.53.
 constexpr double kCombCellLattice = 0.17;
 
 }  // namespace whycomb
