@@ -456,9 +456,10 @@ struct Tracker::Impl {
             for (Slot& s : slots)
                 if (s.active && (!weakest || s.peak_quality < weakest->peak_quality)) weakest = &s;
             // Against the best the slot's marker ever read (not what it must read after a loss):
-            // a comb cell does not replace a marker that went missing for a while. Nor does it
-            // replace one by reading somewhat better where it looks less like the print: a
-            // larva followed from the start gives way to the queen at 1.7 times its reading.
+            // a comb cell does not replace a marker that went missing for a while. Reading
+            // 1.25 times as well suffices where the detection also looks more like the print
+            // than the followed marker ever did: a larva followed from the start gives way to
+            // the queen, who reads 1.7 times as well.
             if (!weakest) continue;
             const double q = quality(dets[k]);
             const bool far_better = q > kReplaceQuality * weakest->peak_quality;
