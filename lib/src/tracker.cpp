@@ -115,7 +115,7 @@ struct Tracker::Impl {
     mutable std::vector<double> lattice_of;  // own_size_lattice() of each, measured on demand
     std::vector<char> used;
     bool searched_whole_frame = false;  // this frame's detections come from the whole frame
-    std::vector<std::size_t> ranked;  // start_tracks()' candidates
+    std::vector<std::size_t> ranked, standing_out;  // start_tracks()' candidates
 
     explicit Impl(const TrackerParams& params)
         : p(checked(params)), detector(detector_params(p)), necklace(p.detector.bits, p.detector.min_hamming) {
@@ -500,13 +500,14 @@ struct Tracker::Impl {
         }
     }
 
-    // Free slots start on the detections that stand out from the frame's other print-like ones:
-    // ranked by how well they read, the top ones above the first clear gap (kStandOut). With the
-    // queen hidden, a ring of debris and a larva in its cell read alike, and neither starts a
-    // track; she reads far better than either once she shows. Those above the gap start a track
-    // when they also pass the acquisition test (a look-alike may still rank among them).
+    // Free slots start on the detections that stand out from the frame's other print-like ones
+    // that read the same code: ranked by how well they read, the top ones above the first clear
+    // gap (kStandOut). With the queen hidden, a ring of debris and a larva in its cell read alike,
+    // and neither starts a track; she reads far better than either once she shows. Markers whose
+    // codes read apart are not each other's look-alikes. Those above the gap start a track, the
+    // best first, when they also pass the acquisition test (a look-alike may still rank there).
     void start_tracks(const ImageView& img) {
-        const auto free = static_cast<std::size_t>(
+        std::size_t free = static_cast<std::size_t>(
             std::count_if(slots.begin(), slots.end(), [](const Slot& s) { return !s.active; }));
         if (free == 0) return;
         ranked.clear();
@@ -515,19 +516,28 @@ struct Tracker::Impl {
             if (std::isnan(dets[k].appearance)) measure_appearance(dets[k], img);
             if (dets[k].appearance >= p.min_appearance && !comb_cell(k)) ranked.push_back(k);
         }
-        std::sort(ranked.begin(), ranked.end(),
-                  [&](std::size_t a, std::size_t b) { return quality(dets[a]) > quality(dets[b]); });
-        std::size_t above = std::min(free, ranked.size());
-        const auto q = [&](std::size_t i) { return i < ranked.size() ? quality(dets[ranked[i]]) : 0.0; };
-        while (above > 0 && !(q(above - 1) >= kStandOut * q(above))) --above;
+        const auto better = [&](std::size_t a, std::size_t b) { return quality(dets[a]) > quality(dets[b]); };
+        std::sort(ranked.begin(), ranked.end(), [&](std::size_t a, std::size_t b) {
+            return dets[a].id != dets[b].id ? dets[a].id < dets[b].id : better(a, b);
+        });
+        standing_out.clear();
+        for (std::size_t first = 0, end = 0; first < ranked.size(); first = end) {
+            while (end < ranked.size() && dets[ranked[end]].id == dets[ranked[first]].id) ++end;
+            const auto q = [&](std::size_t i) { return first + i < end ? quality(dets[ranked[first + i]]) : 0.0; };
+            std::size_t above = std::min(free, end - first);
+            while (above > 0 && !(q(above - 1) >= kStandOut * q(above))) --above;
+            standing_out.insert(standing_out.end(), ranked.begin() + first, ranked.begin() + first + above);
+        }
+        std::sort(standing_out.begin(), standing_out.end(), better);
         std::size_t si = 0;
-        for (std::size_t i = 0; i < above; ++i) {
-            const std::size_t k = ranked[i];
+        for (std::size_t k : standing_out) {
+            if (free == 0) break;
             if (!acquirable(k)) continue;
             while (slots[si].active) ++si;
             used[k] = 1;
             slots[si].r = MarkerResult{};
             accept_detection(slots[si], static_cast<int>(si), dets[k], img, true);
+            --free;
         }
     }
     static constexpr double kStandOut = 1.25;  // reading of the last one started over the next

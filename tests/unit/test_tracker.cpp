@@ -160,6 +160,37 @@ TEST(Tracker, TargetIdFollowsTheQueenAmongOtherMarkers) {
     }
 }
 
+// Without a target ID, markers whose codes read apart are not each other's look-alikes: among
+// three markers of one contrast, each with its own 4-bit ID, a track starts at once and stays
+// on its marker, though none reads better than the others.
+TEST(Tracker, MarkersWithDifferentIdsStartATrackWithoutATargetId) {
+    const int bits = 4;
+    TrackerParams p;
+    p.detector.bits = bits;
+    Tracker tracker(p);
+    int followed = -1;
+    for (int f = 0; f < 5; ++f) {
+        Canvas c(240, 160, 140);
+        for (int id = 1; id <= 3; ++id) {
+            MarkerPose pose;
+            pose.x = 50.0 + 70 * (id - 1) + f;
+            pose.y = 80.0;
+            pose.radius = 18;
+            MarkerLook look;
+            look.bits = bits;
+            look.word = Necklace(bits).word(id);
+            draw_marker(c, pose, look, 3);
+        }
+        const Image8 img = to_image8(c);
+        const FrameResult& r = tracker.process(img.view());
+        ASSERT_EQ(r.markers.size(), 1u) << "frame " << f;
+        EXPECT_EQ(r.markers[0].state, TrackState::Detected) << "frame " << f;
+        if (f == 0) followed = r.markers[0].id;
+        EXPECT_EQ(r.markers[0].id, followed) << "frame " << f;
+        EXPECT_NEAR(r.markers[0].x, 50.0 + 70 * (followed - 1) + f, 0.1) << "frame " << f;
+    }
+}
+
 TEST(Tracker, ConvolutionBaselineKeepsReportingWithoutReinitialising) {
     std::mt19937 rng(24);
     const Canvas bg = textured(200, 160, rng);
