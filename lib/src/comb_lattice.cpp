@@ -14,7 +14,7 @@ constexpr double kLags[] = {1.9, 2.05, 2.2, 2.35};  // a cell's pitch over its r
 constexpr int kAngles = 12;  // over 60 degrees: the hexagonal lattice repeats every 60
 constexpr int kMinSamples = 300;
 constexpr int kHalf = kSamplesPerRadius * kWindowRadii;              // the neighbourhood, grid units
-constexpr int kExtent = kHalf + static_cast<int>(2.35 * kSamplesPerRadius) + 2;  // and its shifts
+constexpr int kExtent = kHalf + static_cast<int>(kLags[3] * kSamplesPerRadius) + 2;  // and its shifts
 constexpr int kSide = 2 * kExtent + 1;
 
 // The image at (x, y) less its mean a quarter radius around: the cells' walls and edges, without
@@ -32,6 +32,7 @@ float band(const ImageViewT<Pixel>& img, double x, double y, double d) {
 // are interpolated in it.
 struct BandGrid {
     std::array<float, kSide * kSide> v;
+    float& at(int i, int j) { return v[static_cast<std::size_t>((j + kExtent) * kSide + (i + kExtent))]; }
     float at(int i, int j) const { return v[static_cast<std::size_t>((j + kExtent) * kSide + (i + kExtent))]; }
     // Bilinear in grid units; NaN where any corner is.
     float interpolate(double gx, double gy) const {
@@ -48,7 +49,7 @@ double lattice(const ImageViewT<Pixel>& img, double x, double y, double radius) 
     BandGrid grid;
     for (int j = -kExtent; j <= kExtent; ++j)
         for (int i = -kExtent; i <= kExtent; ++i)
-            grid.v[static_cast<std::size_t>((j + kExtent) * kSide + (i + kExtent))] = band(img, x + i * step, y + j * step, d);
+            grid.at(i, j) = band(img, x + i * step, y + j * step, d);
     double best = NAN;
     for (double lag : kLags)
         for (int k = 0; k < kAngles; ++k) {

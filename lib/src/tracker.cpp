@@ -494,10 +494,15 @@ struct Tracker::Impl {
                 if (q > best_q) { best_q = q; best = static_cast<int>(k); }
             }
             if (best < 0) break;
-            used[static_cast<std::size_t>(best)] = 1;
-            slots[si].r = MarkerResult{};
-            accept_detection(slots[si], static_cast<int>(si), dets[static_cast<std::size_t>(best)], img, true);
+            start_track(si, static_cast<std::size_t>(best), img);
         }
+    }
+
+    // Free slot `si` starts a track on detection k.
+    void start_track(std::size_t si, std::size_t k, const ImageView& img) {
+        used[k] = 1;
+        slots[si].r = MarkerResult{};
+        accept_detection(slots[si], static_cast<int>(si), dets[k], img, true);
     }
 
     // Free slots start on the detections that stand out from the frame's other print-like ones
@@ -534,9 +539,7 @@ struct Tracker::Impl {
             if (free == 0) break;
             if (!acquirable(k)) continue;
             while (slots[si].active) ++si;
-            used[k] = 1;
-            slots[si].r = MarkerResult{};
-            accept_detection(slots[si], static_cast<int>(si), dets[k], img, true);
+            start_track(si, k, img);
             --free;
         }
     }

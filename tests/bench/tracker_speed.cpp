@@ -3,9 +3,9 @@
 // comparison), the detector's local search from the last position, and a full-frame search.
 // Usage: tracker_speed [width height]   (prints a markdown table; docs/evaluation.md)
 #include "whycomb/appearance.h"
-#include "whycomb/comb_lattice.h"
 #include "whycomb/body_tracker.h"
 #include "whycomb/circle_detector.h"
+#include "whycomb/comb_lattice.h"
 #include "whycomb/conv_tracker.h"
 #include "whycomb/edge_tracker.h"
 #include "whycomb/marker_renderer.h"

@@ -133,6 +133,26 @@ TEST(Tracker, StatesGoDetectedTrackedLostAndDetectedAgain) {
     for (int i = 22; i < 25; ++i) EXPECT_EQ(states[i], TrackState::Detected) << i;
 }
 
+namespace {
+
+// Markers with IDs 1, 2 and 3 of a `bits`-bit code in a row, at x = 50, 120 and 190 (+ f), y = 80.
+Image8 three_coded_markers(int bits, int f) {
+    Canvas c(240, 160, 140);
+    for (int id = 1; id <= 3; ++id) {
+        MarkerPose pose;
+        pose.x = 50.0 + 70 * (id - 1) + f;
+        pose.y = 80.0;
+        pose.radius = 18;
+        MarkerLook look;
+        look.bits = bits;
+        look.word = Necklace(bits).word(id);
+        draw_marker(c, pose, look, 3);
+    }
+    return to_image8(c);
+}
+
+}  // namespace
+
 TEST(Tracker, TargetIdFollowsTheQueenAmongOtherMarkers) {
     const int bits = 4;
     TrackerParams p;
@@ -140,18 +160,7 @@ TEST(Tracker, TargetIdFollowsTheQueenAmongOtherMarkers) {
     p.target_id = 2;
     Tracker tracker(p);
     for (int f = 0; f < 5; ++f) {
-        Canvas c(240, 160, 140);
-        for (int id = 1; id <= 3; ++id) {
-            MarkerPose pose;
-            pose.x = 50.0 + 70 * (id - 1) + f;
-            pose.y = 80.0;
-            pose.radius = 18;
-            MarkerLook look;
-            look.bits = bits;
-            look.word = Necklace(bits).word(id);
-            draw_marker(c, pose, look, 3);
-        }
-        const Image8 img = to_image8(c);
+        const Image8 img = three_coded_markers(bits, f);
         const FrameResult& r = tracker.process(img.view());
         ASSERT_EQ(r.markers.size(), 1u);
         EXPECT_EQ(r.markers[0].id, 2);
@@ -170,18 +179,7 @@ TEST(Tracker, MarkersWithDifferentIdsStartATrackWithoutATargetId) {
     Tracker tracker(p);
     int followed = -1;
     for (int f = 0; f < 5; ++f) {
-        Canvas c(240, 160, 140);
-        for (int id = 1; id <= 3; ++id) {
-            MarkerPose pose;
-            pose.x = 50.0 + 70 * (id - 1) + f;
-            pose.y = 80.0;
-            pose.radius = 18;
-            MarkerLook look;
-            look.bits = bits;
-            look.word = Necklace(bits).word(id);
-            draw_marker(c, pose, look, 3);
-        }
-        const Image8 img = to_image8(c);
+        const Image8 img = three_coded_markers(bits, f);
         const FrameResult& r = tracker.process(img.view());
         ASSERT_EQ(r.markers.size(), 1u) << "frame " << f;
         EXPECT_EQ(r.markers[0].state, TrackState::Detected) << "frame " << f;

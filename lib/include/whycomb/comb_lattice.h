@@ -9,10 +9,10 @@
 
 namespace whycomb {
 
-// The strongest zero-mean normalised correlation of the neighbourhood of (x, y), six radii
-// across, with itself shifted by 1.9-2.4 radii in any direction: near 1 where the detection sits
-// in a lattice of its own size, low elsewhere. NaN when too little of the neighbourhood lies in
-// the image.
+// The strongest zero-mean normalised correlation of the band-passed neighbourhood of (x, y),
+// five radii around it, with itself shifted by 1.9-2.35 radii in any direction: near 1 where the
+// detection sits in a lattice of its own size, low elsewhere. NaN when too little of the
+// neighbourhood lies in the image.
 double own_size_lattice(const ImageView& img, double x, double y, double radius);
 
 // From that score on a detection is taken for a comb cell: over our hive sequences queens'
