@@ -40,4 +40,12 @@ awk -F, '
 # Track and eval agree on the fusion's positions (eval runs the same tracker).
 "$whycomb" track --method whycomb --quiet "$work/seq" --csv "$work/again.csv"
 cmp -s "$work/whycomb.csv" "$work/again.csv" || { echo "tracking is not deterministic" >&2; exit 1; }
+# The oracle bound of docs/evaluation.md on the same truth: seeing the marker only where half of
+# it shows and never holding it, its recall is the share of such frames among those where any of
+# it shows (counted here independently); seeing it everywhere, it is exact.
+oracle="$(dirname "$0")/../../docs/scripts/visibility_oracle.py"
+truth="$work/seq/truth.csv"
+share=$(awk -F, 'NR > 1 && $2 != "" && $4 > 0 { n++; if ($4 >= 0.5) k++ } END { printf "%.1f %%", 100 * k / n }' "$truth")
+test "$(/usr/bin/python3 "$oracle" "$truth" --see 0.5 --hold 0 | tail -1 | cut -d, -f5)" = "$share"
+test "$(/usr/bin/python3 "$oracle" "$truth" --see 0 --hold always | tail -1)" = "0.00,always,0.00,100.00 %,100.0 %"
 echo "synth -> track -> eval: ok"
