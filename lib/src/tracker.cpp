@@ -745,7 +745,11 @@ struct Tracker::Impl {
     static constexpr double kWeakKernel = 0.35;     // below it the kernel must agree with the body ...
     static constexpr double kAgreeRadii = 0.5;
     static constexpr double kWeakStepRadii = 0.5;   // ... and step no further from the prediction
-    static constexpr double kBodyScore = 0.8;       // body match that follows a hidden marker
+    // Body match that follows a hidden marker. Under a worker over a resting queen with a sixth
+    // of her marker showing it dips to 0.745-0.798 for a frame (occluded seed 20: at 0.8 she was
+    // given up five times, 107 visible frames lost); 0.75 keeps her, at the price of holding a
+    // queen who walks off under the worker a little longer (docs/evaluation.md).
+    static constexpr double kBodyScore = 0.75;
     static constexpr double kCutScore = 0.5;        // body match below which the scene changed
     static constexpr double kFaintBodyScore = 0.6;  // below it a faint edge or a carried-on queen
                                                     // no longer counts as hers
