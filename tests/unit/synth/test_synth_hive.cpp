@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 using namespace whycomb;
 
@@ -19,11 +20,13 @@ synth::HiveConfig queen_alone(int width, int height) {
     return c;
 }
 
-const Detection* nearest(const std::vector<Detection>& found, double x, double y) {
+// By value: callers pass the detector's result straight in, a temporary.
+std::optional<Detection> nearest(const std::vector<Detection>& found, double x, double y) {
     const Detection* best = nullptr;
     for (const Detection& d : found)
         if (!best || std::hypot(d.x - x, d.y - y) < std::hypot(best->x - x, best->y - y)) best = &d;
-    return best;
+    if (!best) return std::nullopt;
+    return *best;
 }
 
 MarkerPose marker_at(double x, double y) {
@@ -52,8 +55,8 @@ TEST(SynthHive, TruthIsTheCentreOfTheRenderedMarker) {
             const Image8 img = seq.render(frame, &t);
             ASSERT_TRUE(t.marker_present);
             EXPECT_EQ(t.visible, 1.0);
-            const Detection* d = nearest(detector.detect(img.view()), t.x, t.y);
-            ASSERT_NE(d, nullptr) << "frame " << frame;
+            const std::optional<Detection> d = nearest(detector.detect(img.view()), t.x, t.y);
+            ASSERT_TRUE(d.has_value()) << "frame " << frame;
             EXPECT_NEAR(d->x, t.x, 0.3) << "frame " << frame;
             EXPECT_NEAR(d->y, t.y, 0.3) << "frame " << frame;
             EXPECT_NEAR(d->radius(), t.radius, 1.0);
@@ -235,7 +238,7 @@ TEST(SynthHive, FullyHiddenMarkerIsNotDetected) {
     DetectorParams params;
     params.max_markers = 64;
     CircleDetector detector(params);
-    const Detection* d = nearest(detector.detect(img.view()), t.x, t.y);
+    const std::optional<Detection> d = nearest(detector.detect(img.view()), t.x, t.y);
     if (d) {
         EXPECT_GT(std::hypot(d->x - t.x, d->y - t.y), t.radius) << "frame " << frame;
     }
