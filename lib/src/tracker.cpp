@@ -73,6 +73,7 @@ struct Slot {
     ConvMatch body_now;       // where they are in the current frame (once body_checked)
     bool body_checked = false;
     int hidden_frames = 0;    // consecutive frames followed by the body alone
+    int sliding_frames = 0;   // consecutive held frames whose surroundings slid on (kSlideRadii)
     double hide_x = 0, hide_y = 0;  // where the marker was when the body alone took over
     double hide_vx = 0, hide_vy = 0;  // and its velocity then, px per frame (trail_velocity())
     double hide_speed() const { return std::hypot(hide_vx, hide_vy); }
@@ -620,6 +621,7 @@ struct Tracker::Impl {
             s.hide_y = py0;
             s.trail_velocity(s.hide_vx, s.hide_vy);
             s.body_along = 0;
+            s.sliding_frames = 0;
         }
         const double body_moved = std::hypot(body.x - s.hide_x, body.y - s.hide_y);
         const bool was_resting = s.hide_speed() <= kRestSpeedRadii * r;
@@ -655,6 +657,15 @@ struct Tracker::Impl {
                 ++s.hidden_frames;
                 s.r.state = TrackState::Tracked;
                 const bool resting = was_resting && body_moved <= kRestRadii * r;
+                // Held where she rested, her surroundings jitter by about half a pixel a frame under
+                // a crawling worker. When they slide on by more than a pixel frame after frame, she
+                // is walking off under the bee: the place she rested is a stale report, so she is
+                // lost (docs/evaluation.md: occluded seeds 1 and 17).
+                s.sliding_frames = resting && body_moved >= kSlideRadii * r ? s.sliding_frames + 1 : 0;
+                if (s.sliding_frames >= kSlideFrames) {
+                    set_lost(s);
+                    return;
+                }
                 s.r.x = resting ? s.hide_x : body.x;
                 s.r.y = resting ? s.hide_y : body.y;
                 s.r.confidence = 0.5 * body.score * (1.0 - double(s.hidden_frames) / kMaxHiddenFrames);
@@ -756,6 +767,8 @@ struct Tracker::Impl {
     static constexpr int kMaxHiddenFrames = 100;    // longest run followed by the body alone
     static constexpr double kBodyReachRadii = 0.5;  // farthest it follows her from where it began
     static constexpr double kRestRadii = 0.25;      // within it she rests where the marker vanished
+    static constexpr double kSlideRadii = 0.09;     // a held queen's patch sliding this far a frame ...
+    static constexpr int kSlideFrames = 3;          // ... this many frames in a row: she walks off
     static constexpr double kRestSpeedRadii = 0.03; // per frame: slower than this is resting ...
     static constexpr double kPaceFraction = 0.5;    // ... else the body must move this share of her pace
     static constexpr double kPaceSlackPx = 1.0;

@@ -463,6 +463,37 @@ TEST(Tracker, AWalkingQueenIsNotHeldWhereAStillWorkerCoversHer) {
     EXPECT_GT(lost, 0) << "held under the worker all along";
 }
 
+// A resting queen held under the worker sitting on her marker walks off, the worker riding on
+// her. The patch around the place she rested now slides on with her, 1.5 px a frame: she is
+// given up within a few frames instead of being reported where she rested.
+TEST(Tracker, ARestingQueenWhoWalksOffUnderTheWorkerIsGivenUp) {
+    std::mt19937 rng(47);
+    const QueenScene scene(rng, 320, 200);
+    Tracker tracker;
+    double x = 110;
+    const double y = 100;
+    for (int i = 0; i < 6; ++i) tracker.process(scene.frame(rng, x, y, 0, 0, 0).view());
+    for (double offset : {30.0, 20.0, 12.0, 6.0}) tracker.process(scene.frame(rng, x, y, x + offset, y, 60).view());
+    int held = 0;
+    for (int i = 0; i < 20; ++i)
+        held += tracker.process(scene.frame(rng, x, y, x, y, 60).view()).markers.at(0).state == TrackState::Tracked;
+    EXPECT_EQ(held, 20) << "resting under the worker she is held";
+    int lost = 0, first_lost = -1;
+    for (int i = 0; i < 30; ++i) {
+        x += 1.5;
+        const MarkerResult m = tracker.process(scene.frame(rng, x, y, x, y, 60).view()).markers.at(0);
+        if (m.state == TrackState::Lost) {
+            if (first_lost < 0) first_lost = i;
+            ++lost;
+            continue;
+        }
+        EXPECT_LT(std::hypot(m.x - x, m.y - y), 7.0) << "walking frame " << i << ": a report beyond the 7-px threshold";
+    }
+    EXPECT_GT(lost, 0) << "held where she rested all along";
+    EXPECT_GE(first_lost, 0);
+    EXPECT_LE(first_lost, 4) << "given up only after she had gone beyond the 7-px threshold";
+}
+
 namespace {
 
 // The queen of the next two tests walks 2 px per frame towards a large worker 75 px ahead that
