@@ -356,6 +356,18 @@ struct Tracker::Impl {
         return m.valid ? m.score : NAN;
     }
 
+    // A jump across the frame is for a cut or a camera move, which replace the queen's
+    // surroundings. While they still match where she was, she is only hidden there, and a
+    // detection elsewhere that reads worse than she did is a look-alike: on 4000x3000 seed 11 a
+    // larva curled in a cell 1132 px away (reading 0.78 of hers, print 0.90) took the track while
+    // a worker covered her, her patch still matching 0.94.
+    bool look_alike_while_she_stays(Slot& s, const ImageView& img, const Detection& d) const {
+        if (p.method != Method::WhyComb || !s.body.captured() || !(quality(d) < s.quality)) return false;
+        const ConvMatch& b = body_match(s, img);
+        return b.valid && b.score >= kStayScore;
+    }
+    static constexpr double kStayScore = 0.8;
+
     static constexpr int kQuickLookPasses = 2;         // thresholds of the look after a local miss
     static constexpr double kHoldScore = 0.5;           // kernel score that defers a jump a frame
 
@@ -435,8 +447,9 @@ struct Tracker::Impl {
             // does not outweigh such a detection for long.
             const int far = p.method == Method::Convolution ? -1 : far_candidate(s);
             if (far >= 0) {
-                const bool jump = p.method == Method::WhyCode || s.r.frames_since_detection >= kTeleportFrames ||
-                                  !(kernel_score(s, img) >= kHoldScore);
+                const bool jump = (p.method == Method::WhyCode || s.r.frames_since_detection >= kTeleportFrames ||
+                                   !(kernel_score(s, img) >= kHoldScore)) &&
+                                  !look_alike_while_she_stays(s, img, dets[static_cast<std::size_t>(far)]);
                 if (jump) {
                     used[static_cast<std::size_t>(far)] = 1;
                     accept_detection(s, static_cast<int>(si), dets[static_cast<std::size_t>(far)], img, true);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 
 using namespace whycomb;
@@ -311,13 +312,16 @@ struct QueenScene {
         add_noise(queen, 50, rng);
         gaussian_blur(queen, 1.5);
     }
-    Image8 frame(std::mt19937& rng, double x, double y, double bee_x, double bee_y, double bee_length) const {
+    // `extra` draws more of the scene (another marker) before the worker.
+    Image8 frame(std::mt19937& rng, double x, double y, double bee_x, double bee_y, double bee_length,
+                 const std::function<void(Canvas&)>& extra = {}) const {
         Canvas c = comb;
         const int qx = static_cast<int>(std::lround(x)), qy = static_cast<int>(std::lround(y));
         for (int j = 0; j < queen.height; ++j)
             for (int i = 0; i < queen.width; ++i)
                 if (std::hypot(i - 60.0, j - 60.0) < 45) c.at(qx - 60 + i, qy - 60 + j) = queen.at(i, j);
         draw_test_marker(c, x, y, look);
+        if (extra) extra(c);
         if (bee_length > 0) draw_bee(c, bee_x, bee_y, bee_length, 0.45 * bee_length, 0.2);
         return photograph(c, rng);
     }
@@ -461,6 +465,42 @@ TEST(Tracker, AWalkingQueenIsNotHeldWhereAStillWorkerCoversHer) {
     }
     EXPECT_GT(reports, 20);
     EXPECT_GT(lost, 0) << "held under the worker all along";
+}
+
+// A worker settles on a resting queen, and a fainter print of her code (a look-alike that reads
+// like her, at half her contrast) shows far across the comb. Her surroundings still match where
+// she was, so the view was not cut: the track stays with her and never jumps to the look-alike.
+TEST(Tracker, AFainterLookAlikeFarAwayDoesNotTakeAHiddenQueen) {
+    std::mt19937 rng(48);
+    const QueenScene scene(rng, 400, 200);
+    Tracker tracker;
+    const double x = 100, y = 100, far_x = 300;
+    MarkerLook faint = scene.look;
+    faint.black = 80;
+    faint.white = 180;
+    const auto look_alike = [&](Canvas& c) { draw_test_marker(c, far_x, y, faint); };
+    int queen_id = 0;
+    for (int i = 0; i < 6; ++i) {
+        const MarkerResult m = tracker.process(scene.frame(rng, x, y, 0, 0, 0).view()).markers.at(0);
+        EXPECT_EQ(m.state, TrackState::Detected);
+        queen_id = m.id;
+    }
+    // The look-alike is a marker the detector reads, with her ID.
+    CircleDetector det(tracking_detector_params());
+    const auto seen = det.detect(scene.frame(rng, x, y, x, y, 60, look_alike).view());
+    ASSERT_EQ(seen.size(), 1u);
+    EXPECT_LT(std::hypot(seen[0].x - far_x, seen[0].y - y), 1.0);
+    EXPECT_EQ(seen[0].id, queen_id);
+    int reports = 0;
+    // The worker walks onto her at 2 px a frame and settles.
+    for (int i = 0; i < 30; ++i) {
+        const double offset = std::max(30.0 - 2 * i, 0.0);
+        const MarkerResult m = tracker.process(scene.frame(rng, x, y, x + offset, y, 60, look_alike).view()).markers.at(0);
+        if (m.state == TrackState::Lost) continue;
+        ++reports;
+        EXPECT_LT(std::hypot(m.x - x, m.y - y), 7.0) << "worker at +" << offset << ": the track left her";
+    }
+    EXPECT_GT(reports, 10);
 }
 
 // A resting queen held under the worker sitting on her marker walks off, the worker riding on
