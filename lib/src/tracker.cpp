@@ -361,8 +361,9 @@ struct Tracker::Impl {
     // detection elsewhere that reads worse than she did is a look-alike: on 4000x3000 seed 11 a
     // larva curled in a cell 1132 px away (reading 0.78 of hers, print 0.90) took the track while
     // a worker covered her, her patch still matching 0.94.
+    // (body_match() is invalid outside the fusion and without a patch.)
     bool look_alike_while_she_stays(Slot& s, const ImageView& img, const Detection& d) const {
-        if (p.method != Method::WhyComb || !s.body.captured() || !(quality(d) < s.quality)) return false;
+        if (!(quality(d) < s.quality)) return false;
         const ConvMatch& b = body_match(s, img);
         return b.valid && b.score >= kStayScore;
     }
@@ -667,8 +668,6 @@ struct Tracker::Impl {
                 // No usable edge of the marker is left: follow the queen's body for a while. If she
                 // was resting and it stays where the marker vanished, that place is the better
                 // estimate (the patch jitters and drags with the bee crawling over her).
-                ++s.hidden_frames;
-                s.r.state = TrackState::Tracked;
                 const bool resting = was_resting && body_moved <= kRestRadii * r;
                 // Held where she rested, her surroundings jitter by about half a pixel a frame under
                 // a crawling worker. When they slide on by more than a pixel frame after frame, she
@@ -679,6 +678,8 @@ struct Tracker::Impl {
                     set_lost(s);
                     return;
                 }
+                ++s.hidden_frames;
+                s.r.state = TrackState::Tracked;
                 s.r.x = resting ? s.hide_x : body.x;
                 s.r.y = resting ? s.hide_y : body.y;
                 s.r.confidence = 0.5 * body.score * (1.0 - double(s.hidden_frames) / kMaxHiddenFrames);
