@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -28,8 +29,11 @@ struct Box {
 // Threshold offsets tried around the base threshold when the search fails, in sixteenths of the
 // grey range: nearest first, since lighting drifts more often than it jumps. The reference
 // detectors sweep 1/2, 1/4, 3/4, 1/8, ... one level per frame; we try several per frame and
-// continue the sweep in the next frame where this one stopped.
+// continue the sweep in the next frame where this one stopped. With passes to spare, every frame
+// first tries the nearest levels (+-1) and the sweep skips them: a sweep that had run on to the
+// far levels left a queen at base - 1/16 unfound in the first frame of a shot (falsepos 11).
 constexpr int kSweepSteps = 14;  // +-1 .. +-7
+constexpr int kNearSteps = 2;    // -1, +1
 int sweep_offset(int n) {
     const int k = n % kSweepSteps;
     return (k / 2 + 1) * (k % 2 ? 1 : -1);
@@ -514,12 +518,18 @@ struct CircleDetector::Impl {
         const int range = any.max_value() + 1;
         const int base = global_threshold >= 0 ? global_threshold : range / 2;
         const int passes = std::min(p.threshold_attempts, max_passes);
+        const int near = std::clamp(passes - 2, 0, kNearSteps);  // leaves the sweep one pass
         for (int attempt = 0; attempt < passes && wanted > 0; ++attempt) {
-            int thr = base;
-            if (attempt > 0) {
-                thr = std::clamp(base + sweep_offset(sweep_index) * range / 16, 1, range - 1);
-                sweep_index = (sweep_index + 1) % kSweepSteps;
+            int offset = 0;
+            if (attempt > 0 && attempt <= near) {
+                offset = sweep_offset(attempt - 1);
+            } else if (attempt > near) {
+                do {
+                    offset = sweep_offset(sweep_index);
+                    sweep_index = (sweep_index + 1) % kSweepSteps;
+                } while (near > 0 && std::abs(offset) == 1);
             }
+            const int thr = std::clamp(base + offset * range / 16, 1, range - 1);
             ++stats.full_frame_passes;
             wanted -= scan(img, any, thr, box, full_step(), false, 0, 0, 0, wanted);
         }

@@ -305,3 +305,46 @@ TEST(Detector, ALargeDarkRegionAroundAMarkerDoesNotTakeItsCentre) {
     ASSERT_EQ(d.size(), 1u);
     EXPECT_LT(std::hypot(d[0].x - pose.x, d[0].y - pose.y), 0.2);
 }
+
+namespace {
+
+// A 40-px marker in the middle of a 200x160 frame, its print from `black` to `white` grey.
+Image8 dim_marker(int black, int white) {
+    Canvas c(200, 160, white);
+    MarkerPose pose;
+    pose.x = 100.3;
+    pose.y = 80.6;
+    pose.radius = 20;
+    MarkerLook look;
+    look.word = Necklace(2).word(1);
+    look.black = black;
+    look.white = white;
+    draw_marker(c, pose, look, 3);
+    gaussian_blur(c, 0.8);
+    return to_image8(c);
+}
+
+}  // namespace
+
+// After frames with nothing to find, the threshold sweep has moved on to levels far from the
+// last good one; the frame in which the marker returns, a little darker, must still try the
+// nearest levels (docs/evaluation.md: a queen in plain view missed after a marker-free shot).
+TEST(Detector, AMarkerBackAfterEmptyFramesIsFoundOneLevelDarker) {
+    DetectorParams p;
+    p.threshold_attempts = 6;
+    CircleDetector det(p);
+    std::vector<Detection> out;
+    det.detect(dim_marker(112, 144).view(), {}, out);
+    ASSERT_EQ(out.size(), 1u);
+    const int base = det.global_threshold();
+    ASSERT_GT(base, 126);
+    ASSERT_LE(base, 140);
+    const Image8 empty(200, 160, 128);
+    det.detect(empty.view(), {}, out);
+    EXPECT_TRUE(out.empty());
+    // Only thresholds in (98, 126] segment this print: the base misses it, base - 1/16 does not.
+    det.detect(dim_marker(98, 126).view(), {}, out);
+    ASSERT_EQ(out.size(), 1u) << "base threshold " << base;
+    EXPECT_NEAR(out[0].x, 100.3, 0.3);
+    EXPECT_NEAR(out[0].y, 80.6, 0.3);
+}
