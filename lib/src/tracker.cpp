@@ -5,6 +5,7 @@
 #include "whycomb/comb_lattice.h"
 #include "whycomb/conv_tracker.h"
 #include "whycomb/edge_tracker.h"
+#include "whycomb/position_buffer.h"
 #include "whycomb/necklace.h"
 
 #include <algorithm>
@@ -75,28 +76,11 @@ struct Slot {
     int hidden_frames = 0;    // consecutive frames followed by the body alone
     int sliding_frames = 0;   // consecutive held frames whose surroundings slid on (kSlideRadii)
     double hide_x = 0, hide_y = 0;  // where the marker was when the body alone took over
-    double hide_vx = 0, hide_vy = 0;  // and its velocity then, px per frame (trail_velocity())
+    double hide_vx = 0, hide_vy = 0;  // and its velocity then, px per frame (trail.velocity())
     double hide_speed() const { return std::hypot(hide_vx, hide_vy); }
+    double hide_speed_error = 0;      // its standard error (PositionBuffer::velocity_error())
     double body_along = 0;          // how far the body patch has moved that way since, px
-    // The last reported positions (the paper's position buffer), newest at trail_x[trail_head].
-    static constexpr int kTrail = 8;
-    double trail_x[kTrail] = {}, trail_y[kTrail] = {};
-    int trail_head = 0, trail_count = 0;
-    void remember(double x, double y) {
-        trail_head = (trail_head + 1) % kTrail;
-        trail_x[trail_head] = x;
-        trail_y[trail_head] = y;
-        trail_count = std::min(trail_count + 1, kTrail);
-    }
-    // Mean velocity over the buffer, px per frame: a partly hidden marker's position jitters by a
-    // pixel or so, which the frame-to-frame velocity takes for motion.
-    void trail_velocity(double& vx, double& vy) const {
-        vx = vy = 0;
-        if (trail_count < 2) return;
-        const int oldest = (trail_head - (trail_count - 1) + kTrail) % kTrail;
-        vx = (trail_x[trail_head] - trail_x[oldest]) / (trail_count - 1);
-        vy = (trail_y[trail_head] - trail_y[oldest]) / (trail_count - 1);
-    }
+    PositionBuffer trail;  // the last reported positions (the paper's position buffer)
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
 };
 
@@ -489,8 +473,8 @@ struct Tracker::Impl {
         }
         for (Slot& s : slots) {
             if (!s.active) continue;
-            if (s.r.state == TrackState::Lost) s.trail_count = 0;
-            else s.remember(s.r.x, s.r.y);
+            if (s.r.state == TrackState::Lost) s.trail.clear();
+            else s.trail.push(s.r.x, s.r.y);
             result.markers.push_back(s.r);
         }
         frame_image = nullptr;
@@ -633,12 +617,14 @@ struct Tracker::Impl {
         if (s.hidden_frames == 0) {
             s.hide_x = px0;
             s.hide_y = py0;
-            s.trail_velocity(s.hide_vx, s.hide_vy);
+            s.trail.velocity(s.hide_vx, s.hide_vy);
+            s.hide_speed_error = s.trail.velocity_error();
             s.body_along = 0;
             s.sliding_frames = 0;
         }
         const double body_moved = std::hypot(body.x - s.hide_x, body.y - s.hide_y);
-        const bool was_resting = s.hide_speed() <= kRestSpeedRadii * r;
+        // Resting unless the trail shows a walk beyond its own jitter (two standard errors).
+        const bool was_resting = s.hide_speed() - kWalkSignificance * s.hide_speed_error <= kRestSpeedRadii * r;
         // A queen that was walking when the marker vanished does not stop dead: surroundings that
         // stand still are a bee on top of her that does not move with her.
         const bool body_keeps_pace =
@@ -784,6 +770,7 @@ struct Tracker::Impl {
     static constexpr double kSlideRadii = 0.09;     // a held queen's patch sliding this far a frame ...
     static constexpr int kSlideFrames = 3;          // ... this many frames in a row: she walks off
     static constexpr double kRestSpeedRadii = 0.03; // per frame: slower than this is resting ...
+    static constexpr double kWalkSignificance = 2.0;  // ... or within this many standard errors
     static constexpr double kPaceFraction = 0.5;    // ... else the body must move this share of her pace
     static constexpr double kPaceSlackPx = 1.0;
     static constexpr double kWalkSpeedRadii = 0.1;  // per frame: a queen this fast walks on when hidden

@@ -1,5 +1,5 @@
 unit_sources = files('test_necklace.cpp', 'test_detector.cpp', 'test_appearance.cpp', 'test_comb_lattice.cpp',
-  'test_tracker.cpp',
+  'test_tracker.cpp', 'test_position_buffer.cpp',
   'test_acceptance.cpp')
 subdir('synth')   # appends synth tests
 subdir('eval')    # appends evaluation tests
