@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -30,7 +29,7 @@ struct Box {
 // grey range: nearest first, since lighting drifts more often than it jumps. The reference
 // detectors sweep 1/2, 1/4, 3/4, 1/8, ... one level per frame; we try several per frame and
 // continue the sweep in the next frame where this one stopped. With passes to spare, every frame
-// first tries the nearest levels (+-1) and the sweep skips them: a sweep that had run on to the
+// first tries the nearest levels (-1, then +1) and the sweep skips them: a sweep that had run on to the
 // far levels left a queen at base - 1/16 unfound in the first frame of a shot (falsepos 11).
 constexpr int kSweepSteps = 14;  // +-1 .. +-7
 constexpr int kNearSteps = 2;    // -1, +1
@@ -524,10 +523,10 @@ struct CircleDetector::Impl {
             if (attempt > 0 && attempt <= near) {
                 offset = sweep_offset(attempt - 1);
             } else if (attempt > near) {
-                do {
-                    offset = sweep_offset(sweep_index);
-                    sweep_index = (sweep_index + 1) % kSweepSteps;
-                } while (near > 0 && std::abs(offset) == 1);
+                // The sweep's own turn at the near levels tried above is skipped.
+                if (sweep_index < near) sweep_index = near;
+                offset = sweep_offset(sweep_index);
+                sweep_index = (sweep_index + 1) % kSweepSteps;
             }
             const int thr = std::clamp(base + offset * range / 16, 1, range - 1);
             ++stats.full_frame_passes;
