@@ -29,8 +29,8 @@ struct Box {
 // grey range: nearest first, since lighting drifts more often than it jumps. The reference
 // detectors sweep 1/2, 1/4, 3/4, 1/8, ... one level per frame; we try several per frame and
 // continue the sweep in the next frame where this one stopped. With passes to spare, every frame
-// first tries the nearest levels (-1, then +1) and the sweep skips them: a sweep that had run on to the
-// far levels left a queen at base - 1/16 unfound in the first frame of a shot (falsepos 11).
+// first tries the nearest levels (-1, then +1) and the sweep skips them: a sweep that had run on
+// to the far levels left a queen at base - 1/16 unfound in the first frame of a shot (falsepos 11).
 constexpr int kSweepSteps = 14;  // +-1 .. +-7
 constexpr int kNearSteps = 2;    // -1, +1
 int sweep_offset(int n) {

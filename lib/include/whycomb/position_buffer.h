@@ -26,45 +26,46 @@ public:
     // to last position) when the jitter falls on the newest one, which the fit weighs as one
     // of eight (docs/evaluation.md, occluded seed 17).
     void velocity(double& vx, double& vy) const {
-        vx = vy = 0;
-        if (count_ < 2) return;
-        const double mid = 0.5 * (count_ - 1);
-        double sx = 0, sy = 0, st = 0;
-        for (int k = 0; k < count_; ++k) {
-            sx += (k - mid) * at_x(k);
-            sy += (k - mid) * at_y(k);
-            st += (k - mid) * (k - mid);
-        }
-        vx = sx / st;
-        vy = sy / st;
+        const Fit f = fit();
+        vx = f.vx;
+        vy = f.vy;
     }
 
     // The standard error of that velocity's magnitude, px per frame, from the scatter of the
     // positions about the line (0 with fewer than three). A walk tracked by detections lies on
     // its line (a few hundredths of a pixel a frame); a kernel following a marker that a worker
     // covers jitters by pixels, and a slope within two of these errors says nothing of a walk.
-    double velocity_error() const {
-        if (count_ < 3) return 0;
-        double vx, vy;
-        velocity(vx, vy);
+    double velocity_error() const { return fit().error; }
+
+private:
+    struct Fit {
+        double vx = 0, vy = 0, error = 0;
+    };
+    Fit fit() const {
+        Fit f;
+        if (count_ < 2) return f;
         const double mid = 0.5 * (count_ - 1);
-        double mx = 0, my = 0, st = 0;
+        double sx = 0, sy = 0, st = 0, mx = 0, my = 0;
         for (int k = 0; k < count_; ++k) {
+            sx += (k - mid) * at_x(k);
+            sy += (k - mid) * at_y(k);
+            st += (k - mid) * (k - mid);
             mx += at_x(k);
             my += at_y(k);
-            st += (k - mid) * (k - mid);
         }
+        f.vx = sx / st;
+        f.vy = sy / st;
+        if (count_ < 3) return f;
         mx /= count_;
         my /= count_;
         double rss = 0;
         for (int k = 0; k < count_; ++k) {
-            const double rx = at_x(k) - mx - vx * (k - mid), ry = at_y(k) - my - vy * (k - mid);
+            const double rx = at_x(k) - mx - f.vx * (k - mid), ry = at_y(k) - my - f.vy * (k - mid);
             rss += rx * rx + ry * ry;
         }
-        return std::sqrt(rss / (count_ - 2) / st);
+        f.error = std::sqrt(rss / (count_ - 2) / st);
+        return f;
     }
-
-private:
     int index(int k) const { return (head_ - (count_ - 1) + k + kSize) % kSize; }  // k = 0: oldest
     double at_x(int k) const { return x_[index(k)]; }
     double at_y(int k) const { return y_[index(k)]; }
