@@ -4,10 +4,12 @@
 #include "whycomb/marker_geometry.h"
 #include "whycomb/appearance.h"
 #include "whycomb/marker_profile.h"
+#include "bilinear.h"
 
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -51,7 +53,12 @@ struct CircleDetector::Impl {
     std::vector<Run> runs;
     std::vector<Run> stack;
     std::vector<Detection> found;
+    std::vector<std::array<double, 2>> edge_points;  // scratch of the ring split
 
+    // Set during the full-frame search, the only one that splits rings: near a followed marker
+    // the tracker's kernels see through a worker touching it. split_allowed: the caller's say.
+    bool whole_frame = false;
+    bool split_allowed = true;
     int global_threshold = -1;  // -1: not yet known
     int sweep_index = 0;
     PixelFormat last_format = PixelFormat::Gray8;
@@ -230,6 +237,17 @@ struct CircleDetector::Impl {
         return true;
     }
 
+    // Gives back the labels of the runs stored from `mark` on: the bright pixels a rejected
+    // candidate filled may be the white core of a marker whose own ring comes later in the scan
+    // (a large dark region of the comb around a marker can seed its centre there).
+    void give_back(std::size_t mark) {
+        for (std::size_t k = mark; k < runs.size(); ++k) {
+            std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(runs[k].y) * W;
+            std::fill(lrow + runs[k].x0, lrow + runs[k].x1 + 1, std::uint16_t{0});
+        }
+        runs.resize(mark);
+    }
+
     // Examines the dark segment `ring` as a marker's ring; on success fills `out`.
     template <class Pixel>
     bool examine(const ImageViewT<Pixel>& img, const ImageView& any, const Fill<Pixel>& ring, int thr,
@@ -247,68 +265,274 @@ struct CircleDetector::Impl {
         if (is_duplicate(ocx, ocy)) { ++stats.rejected_duplicate; return false; }
 
         // The bright centre, filled from the ring's centroid; it must stay inside the ring.
+        const std::size_t runs_mark = runs.size();
+        std::int64_t* why = &stats.rejected_no_centre;
+        bool too_much_ring = false;
         int sx = static_cast<int>(std::lround(ocx)), sy = static_cast<int>(std::lround(ocy));
-        if (sx <= o.min_x || sx >= o.max_x || sy <= o.min_y || sy >= o.max_y) {
-            ++stats.rejected_no_centre;
-            return false;
+        if (sx > o.min_x && sx < o.max_x && sy > o.min_y && sy < o.max_y && bright_seed(img, thr, o, sx, sy)) {
+            const double expected_ratio = (1.0 - inner_area_fraction(p.family)) / inner_area_fraction(p.family);
+            const Box inside{o.min_x + 1, o.min_y + 1, o.max_x - 1, o.max_y - 1};
+            const Fill<Pixel> centre =
+                fill(img, sx, sy, false, thr, inside, 2.0 * o.m.n / expected_ratio + 16, true);
+            if (centre.seg.m.n > 0 && centre.seg.complete) {
+                why = verify(img, any, o.m, ring.value_sum, centre, thr, out);
+                too_much_ring = o.m.n > expected_ratio * centre.seg.m.n;
+            }
         }
-        if (!bright_seed(img, thr, o, sx, sy)) {
-            ++stats.rejected_no_centre;
-            return false;
+        if (!why) {
+            runs.resize(runs_mark);  // the marker keeps its centre
+            ++stats.accepted;
+            return true;
         }
+        give_back(runs_mark);
+        // What a ring merged with a dark neighbour fails (with more dark than a ring, not less);
+        // the split then looks for its centre.
+        const bool merged = why == &stats.rejected_no_centre || (why == &stats.rejected_area_ratio && too_much_ring) ||
+                            why == &stats.rejected_concentricity || why == &stats.rejected_circularity;
+        if (merged && p.split_touching_rings && whole_frame && split(img, any, ring, thr, out)) {
+            ++stats.split_rings;
+            ++stats.accepted;
+            return true;
+        }
+        ++*why;
+        return false;
+    }
+
+    // Largest bounding box of a dark segment searched for holes, px^2: a worker (about five
+    // marker diameters long) with the ring she touches fits well inside; larger dark regions of
+    // the comb are not worth the scan.
+    static constexpr double kSplitMaxBox = 500.0 * 500.0;
+
+    // A ring that touches a dark neighbour (a worker leaving the marker) fills into it: its
+    // centroid leaves the white centre, and its area the expected ratio. The centre is still a
+    // hole of that segment. Each hole of a plausible size is tried as the centre (try_hole), and
+    // the usual checks decide.
+    template <class Pixel>
+    bool split(const ImageViewT<Pixel>& img, const ImageView& any, const Fill<Pixel>& ring, int thr,
+               Detection& out) {
+        const Segment& o = ring.seg;
+        if (double(o.width()) * o.height() > kSplitMaxBox) return false;
+        const double f_in = inner_area_fraction(p.family);
+        const double expected_ratio = (1.0 - f_in) / f_in;
+        const double min_core = std::max({3.0, p.min_segment_pixels * 0.3, 0.5 * f_in * M_PI * p.min_radius * p.min_radius});
+        const double max_core = o.m.n / expected_ratio * 2 + 16;
+        if (o.m.n < expected_ratio * min_core) return false;  // too small to hold a ring
+        const Box inside{o.min_x + 1, o.min_y + 1, o.max_x - 1, o.max_y - 1};
+        const std::uint16_t dark_stamp = static_cast<std::uint16_t>((epoch << kEpochShift) | kDark);
+        const std::size_t mark = runs.size();
+        // A hole's pixels on each row begin right after a run of the ring. Hole fills keep their
+        // labels until the end, so no pixel is filled twice.
+        for (std::size_t k = o.run_begin; k < o.run_end; ++k) {
+            const Run r = runs[k];  // a copy: the hole fills append to the run store
+            const int x = r.x1 + 1, y = r.y;
+            if (y < inside.y0 || y > inside.y1 || x > inside.x1) continue;
+            const Pixel* row = img.row(y);
+            const std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(y) * W;
+            // A centre is at least three pixels wide on some row; narrower gaps are noise.
+            if (x + 2 > inside.x1 || (lrow[x] >> kEpochShift) == epoch) continue;
+            stats.pixels_classified += 3;
+            if (int(row[x]) < thr || int(row[x + 1]) < thr || int(row[x + 2]) < thr) continue;
+            // Inside a hole the row meets the ring again to the right; a gap open to the edge of
+            // the box is the outside (filling it would only leak out).
+            int xe = x + 3;
+            while (xe <= inside.x1 && lrow[xe] != dark_stamp) ++xe;
+            stats.pixels_classified += xe - x - 3;
+            if (xe > inside.x1) continue;
+            const std::size_t hole_begin = runs.size();
+            const Fill<Pixel> hole = fill(img, x, y, false, thr, inside, max_core, true);
+            if (!hole.seg.complete || hole.seg.m.n < min_core) continue;
+            if (is_duplicate(hole.seg.m.cx(), hole.seg.m.cy())) continue;
+            if (try_hole(img, any, hole, thr, out)) {
+                // The marker keeps its centre; the other holes are given back.
+                runs.resize(hole_begin);
+                give_back(mark);
+                return true;
+            }
+        }
+        give_back(mark);
+        return false;
+    }
+
+    static constexpr double kUnit8[8][2] = {{1, 0}, {M_SQRT1_2, M_SQRT1_2}, {0, 1}, {-M_SQRT1_2, M_SQRT1_2},
+                                            {-1, 0}, {-M_SQRT1_2, -M_SQRT1_2}, {0, -1}, {M_SQRT1_2, -M_SQRT1_2}};
+
+    // Conic through edge points (x, y relative to the centre (cx, cy), scaled by `scale`):
+    // A x^2 + B xy + C y^2 + D x + E y = 1 by least squares; false unless it is an ellipse.
+    static bool fit_ellipse(const std::vector<std::array<double, 2>>& pts, double cx, double cy, double scale,
+                            Ellipse& e) {
+        if (pts.size() < 6) return false;
+        Eigen::Matrix<double, 5, 5> n = Eigen::Matrix<double, 5, 5>::Zero();
+        Eigen::Matrix<double, 5, 1> r = Eigen::Matrix<double, 5, 1>::Zero();
+        for (const auto& q : pts) {
+            const double x = (q[0] - cx) / scale, y = (q[1] - cy) / scale;
+            Eigen::Matrix<double, 5, 1> row;
+            row << x * x, x * y, y * y, x, y;
+            n += row * row.transpose();
+            r += row;
+        }
+        const Eigen::Matrix<double, 5, 1> k = n.ldlt().solve(r);
+        if (!k.allFinite()) return false;
+        Eigen::Matrix2d m;
+        m << k(0), 0.5 * k(1), 0.5 * k(1), k(2);
+        const Eigen::Vector2d c0 = m.ldlt().solve(Eigen::Vector2d(-0.5 * k(3), -0.5 * k(4)));
+        const double f0 = 1.0 + c0.dot(m * c0);  // the conic is (p - c0)' M (p - c0) = f0
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(m);
+        const Eigen::Vector2d l = es.eigenvalues();  // ascending: the major axis first
+        if (!(l(0) > 0 && f0 > 0) || !c0.allFinite()) return false;
+        e.x = cx + scale * c0(0);
+        e.y = cy + scale * c0(1);
+        e.a = scale * std::sqrt(f0 / l(0));
+        e.b = scale * std::sqrt(f0 / l(1));
+        const Eigen::Vector2d major = es.eigenvectors().col(0);
+        e.axis_angle = std::atan2(major(1), major(0));
+        return true;
+    }
+
+    // The ring of the centre `hole`: the dark pixels inside the outer edge, which is found on
+    // rays from the centre where they leave the ring into the paper; rays that run on into the
+    // dark neighbour find no edge, and the ellipse through the others bounds the ring.
+    template <class Pixel>
+    bool try_hole(const ImageViewT<Pixel>& img, const ImageView& any, const Fill<Pixel>& hole, int thr,
+                  Detection& out) {
+        const Moments& cm = hole.seg.m;
+        const double r0 = std::sqrt(cm.n / (M_PI * inner_area_fraction(p.family)));
+        const double cx = cm.cx(), cy = cm.cy();
+        // The ring itself first, on eight points at 0.7 of the implied radius (inside the ring
+        // for an area off by up to 20 %): half of them must be dark. A comb cell's interior,
+        // a hole between thin walls, is bright there.
+        int dark = 0;
+        for (int k = 0; k < 8; ++k) {
+            const int x = static_cast<int>(std::lround(cx + 0.7 * r0 * kUnit8[k][0]));
+            const int y = static_cast<int>(std::lround(cy + 0.7 * r0 * kUnit8[k][1]));
+            if (x >= 0 && y >= 0 && x < W && y < H && int(img.row(y)[x]) < thr) ++dark;
+        }
+        stats.pixels_classified += 8;
+        if (dark < 4) return false;
+        constexpr int kRays = 32;
+        edge_points.clear();
+        const double step = 0.25;
+        std::int64_t samples = 0;
+        for (int i = 0; i < kRays; ++i) {
+            // Bit-reversed order spreads the first rays around: after eight, a hole with almost
+            // no ring around it (a comb cell between thin walls) is given up.
+            const int k = ((i & 1) << 4) | ((i & 2) << 2) | (i & 4) | ((i & 8) >> 2) | ((i & 16) >> 4);
+            if (i == 8 && edge_points.size() < 3) break;
+            const double t = 2 * M_PI * k / kRays, dx = std::cos(t), dy = std::sin(t);
+            double prev = -1, dark_from = -1;
+            for (double f = 0.5 * r0; f <= 1.8 * r0; f += step) {
+                double v;
+                ++samples;
+                if (!detail::bilinear(img, cx + f * dx, cy + f * dy, v)) break;
+                if (v < thr && dark_from < 0) dark_from = f;
+                if (dark_from >= 0 && prev >= 0 && prev < thr && v >= thr) {
+                    // The ring is 0.4 R wide: a thinner dark line is a cell wall or a leg.
+                    if (f - dark_from >= 0.2 * r0) {
+                        const double rr = f - step + step * (thr - prev) / (v - prev);
+                        edge_points.push_back({cx + rr * dx, cy + rr * dy});
+                    }
+                    break;
+                }
+                prev = v;
+            }
+        }
+        stats.pixels_classified += samples;
+        if (static_cast<int>(edge_points.size()) < kRays / 2) return false;
+        Ellipse e;
+        if (!fit_ellipse(edge_points, cx, cy, r0, e)) return false;
+        // Once more without the points off the first fit by more than a pixel (the shade of the
+        // neighbour can end inside the paper).
+        const double c = std::cos(e.axis_angle), s = std::sin(e.axis_angle);
+        std::size_t kept = 0;
+        for (const auto& q : edge_points) {
+            const double dx = q[0] - e.x, dy = q[1] - e.y;
+            const double u = (c * dx + s * dy) / e.a, v = (-s * dx + c * dy) / e.b;
+            const double rho = std::sqrt(u * u + v * v);
+            if (std::abs(rho - 1.0) * std::hypot(dx, dy) / std::max(rho, 1e-9) <= 1.0) edge_points[kept++] = q;
+        }
+        edge_points.resize(kept);
+        if (static_cast<int>(kept) < kRays / 2 || !fit_ellipse(edge_points, cx, cy, r0, e)) return false;
+        if (!(e.a < 1.5 * r0 && e.b > 0.5)) return false;
+
+        Moments rm;
+        double rsum = 0;
+        const double ec = std::cos(e.axis_angle), es = std::sin(e.axis_angle);
+        const double ea = e.a, eb = e.b;
+        const double reach = ea + 1;
+        const int y0 = std::max(0, static_cast<int>(std::floor(e.y - reach)));
+        const int y1 = std::min(H - 1, static_cast<int>(std::ceil(e.y + reach)));
+        const int x0 = std::max(0, static_cast<int>(std::floor(e.x - reach)));
+        const int x1 = std::min(W - 1, static_cast<int>(std::ceil(e.x + reach)));
+        for (int y = y0; y <= y1; ++y) {
+            const Pixel* row = img.row(y);
+            const double dy = y - e.y;
+            int run_x0 = -1;
+            for (int x = x0; x <= x1 + 1; ++x) {
+                bool in = false;
+                if (x <= x1 && int(row[x]) < thr) {
+                    const double dx = x - e.x;
+                    const double u = (ec * dx + es * dy) / ea, v = (-es * dx + ec * dy) / eb;
+                    in = u * u + v * v <= 1.0;
+                }
+                if (in) {
+                    if (run_x0 < 0) run_x0 = x;
+                    rsum += row[x];
+                } else if (run_x0 >= 0) {
+                    rm.add_run(Run{y, run_x0, x - 1});
+                    run_x0 = -1;
+                }
+            }
+        }
+        stats.pixels_classified += static_cast<std::int64_t>(x1 - x0 + 1) * (y1 - y0 + 1);
+        if (rm.n < 1) return false;
+        if (verify(img, any, rm, rsum, hole, thr, out)) return false;
+        out.x = e.x;
+        out.y = e.y;
+        return true;
+    }
+
+    // The checks shared by every candidate: ring `rm` (pixel sum `ring_sum`) around the bright
+    // centre `centre`, whose runs are the last in the run store. Returns the counter of the
+    // failed check, nullptr when `out` holds an accepted marker.
+    template <class Pixel>
+    std::int64_t* verify(const ImageViewT<Pixel>& img, const ImageView& any, const Moments& rm, double ring_sum,
+                         const Fill<Pixel>& centre, int thr, Detection& out) {
+        const Segment& in = centre.seg;
+        const double min_px = p.min_segment_pixels;
         const double f_in = inner_area_fraction(p.family);
         const double expected_ratio = (1.0 - f_in) / f_in;  // ring pixels per centre pixel
-        const Box inside{o.min_x + 1, o.min_y + 1, o.max_x - 1, o.max_y - 1};
-        const std::size_t runs_mark = runs.size();
-        const Fill<Pixel> centre =
-            fill(img, sx, sy, false, thr, inside, 2.0 * o.m.n / expected_ratio + 16, true);
-        const Segment& in = centre.seg;
-        // A rejected candidate gives its centre back: the bright pixels it filled may be the
-        // white core of a marker whose own ring comes later in the scan (a large dark region of
-        // the comb around a marker can seed its centre there).
-        auto reject = [&](std::int64_t& counter) {
-            for (std::size_t k = runs_mark; k < runs.size(); ++k) {
-                std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(runs[k].y) * W;
-                std::fill(lrow + runs[k].x0, lrow + runs[k].x1 + 1, std::uint16_t{0});
-            }
-            runs.resize(runs_mark);
-            ++counter;
-            return false;
-        };
-        if (in.m.n == 0 || !in.complete) return reject(stats.rejected_no_centre);
-        if (in.m.n < std::max(3.0, min_px * 0.3)) return reject(stats.rejected_size);
+        if (in.m.n < std::max(3.0, min_px * 0.3)) return &stats.rejected_size;
 
-        const double q = o.m.n / (expected_ratio * in.m.n);
-        if (std::abs(q - 1.0) > p.area_ratio_tolerance) return reject(stats.rejected_area_ratio);
+        const double q = rm.n / (expected_ratio * in.m.n);
+        if (std::abs(q - 1.0) > p.area_ratio_tolerance) return &stats.rejected_area_ratio;
 
-        Moments disc = o.m;
+        Moments disc = rm;
         disc += in.m;
         const Ellipse e = ellipse_of(disc);
-        if (!(e.b > 0.5)) return reject(stats.rejected_size);
+        if (!(e.b > 0.5)) return &stats.rejected_size;
 
         const double tol = p.concentricity_abs_px + p.concentricity_ratio * 2.0 * e.a;
         if (std::abs(in.m.cx() - e.x) > tol || std::abs(in.m.cy() - e.y) > tol)
-            return reject(stats.rejected_concentricity);
+            return &stats.rejected_concentricity;
 
         const double kappa = M_PI * e.a * e.b / disc.n;
-        if (std::abs(kappa - 1.0) > p.circularity_tolerance) return reject(stats.rejected_circularity);
+        if (std::abs(kappa - 1.0) > p.circularity_tolerance) return &stats.rejected_circularity;
 
         const double d = inner_segment_d(runs, in, e);
         if (p.inner_filter) {
             const FilterVerdict v = apply_inner_filter(p, d, e);
-            if (v == FilterVerdict::RadiusTooSmall) return reject(stats.rejected_radius);
-            if (v != FilterVerdict::Accepted) return reject(stats.rejected_inner_filter);
+            if (v == FilterVerdict::RadiusTooSmall) return &stats.rejected_radius;
+            if (v != FilterVerdict::Accepted) return &stats.rejected_inner_filter;
         } else if (e.a < p.min_radius) {
-            return reject(stats.rejected_radius);
+            return &stats.rejected_radius;
         }
 
-        const double mean_dark = ring.value_sum / o.m.n;
+        const double mean_dark = ring_sum / rm.n;
         const double mean_bright = centre.value_sum / in.m.n;
         const MarkerProfile profile = measure_profile(any, e, p.family, thr);
         stats.pixels_classified += 65;
         if (profile.core_bright < p.min_profile || profile.ring_dark < p.min_profile ||
             !(profile.edge_rms <= p.edge_rms_abs + p.edge_rms_px / e.a)) {  // NaN: no paper around it
-            return reject(stats.rejected_profile);
+            return &stats.rejected_profile;
         }
 
         out = Detection{};
@@ -322,7 +546,7 @@ struct CircleDetector::Impl {
         out.area_ratio = q;
         out.circularity = kappa;
         out.centre_offset = std::hypot(in.m.cx() - e.x, in.m.cy() - e.y) / e.a;
-        out.outer_pixels = static_cast<std::int64_t>(o.m.n);
+        out.outer_pixels = static_cast<std::int64_t>(rm.n);
         out.inner_pixels = static_cast<std::int64_t>(in.m.n);
         out.contrast = (mean_bright - mean_dark) / any.max_value();
         out.threshold = static_cast<int>(std::lround(0.5 * (mean_dark + mean_bright)));
@@ -333,19 +557,19 @@ struct CircleDetector::Impl {
             centred.y = out.y;
             const CodeReading cr = reader.read(any, centred, mean_dark, mean_bright);
             if (p.require_code && cr.id == 0) {
-                return reject(stats.rejected_code);
+                return &stats.rejected_code;
             }
             out.code_residual =
                 std::hypot(in.m.cx() - e.x - cr.centre_dx, in.m.cy() - e.y - cr.centre_dy) / e.a;
             if (p.require_code &&
                 out.code_residual * e.a > p.code_residual_abs_px + p.code_residual_ratio * e.a) {
-                return reject(stats.rejected_code);
+                return &stats.rejected_code;
             }
             out.code_purity = cr.purity;
             if (p.require_code && (cr.purity < required_purity(p, e.b) ||
                                    (p.bits <= 3 && cr.purity < p.weak_code_purity &&
                                     cr.confidence < p.weak_code_confidence))) {
-                return reject(stats.rejected_code);
+                return &stats.rejected_code;
             }
             out.id = p.decode_id ? cr.id : 0;
             out.angle = cr.angle;
@@ -371,9 +595,7 @@ struct CircleDetector::Impl {
                 out.rim_step = a.rim;
             }
         }
-        runs.resize(runs_mark);  // the marker keeps its centre
-        ++stats.accepted;
-        return true;
+        return nullptr;
     }
 
     // Edge-weighted centroid: pixels well inside the disc weigh 1, pixels in a band around its
@@ -428,9 +650,12 @@ struct CircleDetector::Impl {
     template <class Pixel>
     bool try_seed(const ImageViewT<Pixel>& img, const ImageView& any, int x, int y, int thr, const Box& box,
                   Detection& out) {
-        const Fill<Pixel> ring = fill(img, x, y, true, thr, box, 1e18, false);
-        if (ring.seg.m.n == 0) return false;
-        return examine(img, any, ring, thr, out);
+        // The ring's runs are kept while it is examined: the split looks for holes beside them.
+        const std::size_t mark = runs.size();
+        const Fill<Pixel> ring = fill(img, x, y, true, thr, box, 1e18, true);
+        const bool ok = ring.seg.m.n > 0 && examine(img, any, ring, thr, out);
+        runs.resize(mark);
+        return ok;
     }
 
     // One pass at `thr` over `box`: the row walk from (hx, hy) first, then a raster scan.
@@ -530,7 +755,9 @@ struct CircleDetector::Impl {
             }
             const int thr = std::clamp(base + offset * range / 16, 1, range - 1);
             ++stats.full_frame_passes;
+            whole_frame = split_allowed;
             wanted -= scan(img, any, thr, box, full_step(), false, 0, 0, 0, wanted);
+            whole_frame = false;
         }
     }
 
@@ -599,8 +826,9 @@ void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint
 }
 
 void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint>& hints,
-                            std::vector<Detection>& out, bool full_frame, int max_passes) {
+                            std::vector<Detection>& out, bool full_frame, int max_passes, bool split_rings) {
     Impl& m = *impl_;
+    m.split_allowed = split_rings;
     m.stats.clear();
     m.found.clear();
     out.clear();

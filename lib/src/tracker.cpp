@@ -390,11 +390,15 @@ struct Tracker::Impl {
             // scanned when one is missing or lost, and every rescan_interval frames in case a
             // slot follows a look-alike while the marker is elsewhere.
             const bool rescan = p.rescan_interval > 0 && result.frame % static_cast<std::uint64_t>(p.rescan_interval) == 0;
-            bool full = !all_active || !any_tracked_well || rescan || p.method == Method::WhyCode ||
-                        std::any_of(slots.begin(), slots.end(), [](const Slot& s) {
-                            return s.active && s.r.state == TrackState::Lost;
-                        });
-            detector.detect(img, hints, dets, full);
+            const bool acquiring = !all_active || !any_tracked_well || p.method == Method::WhyCode ||
+                                   std::any_of(slots.begin(), slots.end(), [](const Slot& s) {
+                                       return s.active && s.r.state == TrackState::Lost;
+                                   });
+            const bool full = acquiring || rescan;
+            // Rings are split from touching workers only to acquire a marker (docs/method.md):
+            // while every marker is held, a split detection in a rescan changed which frames a
+            // hidden queen was held in, for the worse, and added nothing the kernels lacked.
+            detector.detect(img, hints, dets, full, p.detector.threshold_attempts, acquiring);
             searched_whole_frame = full;
             // The local search found nothing for a followed marker: it is hidden, or the view was
             // cut or moved and the marker is elsewhere. Look at the whole frame before the kernel
@@ -408,7 +412,8 @@ struct Tracker::Impl {
                 if (s.body.captured() && !(b.valid && b.score >= kCutScore)) scene_changed = true;
             }
             if (!full && p.method == Method::WhyComb && missed) {
-                detector.detect(img, hints, dets, true, scene_changed ? p.detector.threshold_attempts : kQuickLookPasses);
+                detector.detect(img, hints, dets, true, scene_changed ? p.detector.threshold_attempts : kQuickLookPasses,
+                                scene_changed);
                 searched_whole_frame = true;
             }
         }

@@ -1,6 +1,7 @@
 // Per-frame cost of the tracking stages on a synthetic comb frame with one 22-px marker:
 // the convolution kernels (ours, and OpenCV's FFT-backed matchTemplate on the same window for
-// comparison), the detector's local search from the last position, and a full-frame search.
+// comparison), the detector's local search from the last position, and full-frame searches (with
+// the marker, and without it at the tracker's six thresholds, with and without ring splitting).
 // Usage: tracker_speed [width height]   (prints a markdown table; docs/evaluation.md)
 #include "whycomb/appearance.h"
 #include "whycomb/body_tracker.h"
@@ -11,6 +12,7 @@
 #include "whycomb/marker_renderer.h"
 #include "whycomb/necklace.h"
 #include "whycomb/synth_comb.h"
+#include "whycomb/tracker.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -103,5 +105,16 @@ int main(int argc, char** argv) {
     const double full_ms = time_ms([&] { det.detect(view, {}, out, true); }, 5);
     std::printf("| detector, full frame, marker present | %.2f | %lld |\n", full_ms,
                 static_cast<long long>(det.stats().pixels_classified));
+    // The tracker's search while no marker is held: six thresholds over a frame without one.
+    const Image8 empty = to_image8(synth::render_comb(w, h, cp).canvas);
+    for (const bool split : {false, true}) {
+        DetectorParams tp = tracking_detector_params();
+        tp.split_touching_rings = split;
+        CircleDetector lost(tp);
+        const double ms = time_ms([&] { lost.detect(empty.view(), {}, out, true, 6); }, 3);
+        std::printf("| detector, full frame, no marker, 6 thresholds%s | %.2f | %lld |\n",
+                    split ? ", rings split from touching neighbours" : "", ms,
+                    static_cast<long long>(lost.stats().pixels_classified));
+    }
     return 0;
 }

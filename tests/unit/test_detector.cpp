@@ -348,3 +348,44 @@ TEST(Detector, AMarkerBackAfterEmptyFramesIsFoundOneLevelDarker) {
     EXPECT_NEAR(out[0].x, 100.3, 0.3);
     EXPECT_NEAR(out[0].y, 80.6, 0.3);
 }
+
+// A worker leaving the marker still covers the paper on one side, and her body touches the
+// dark ring: the ring's segment runs into her, its centroid leaves the white centre, and no
+// threshold separates the two. The split finds the centre as a hole of that segment and the
+// ring's edge on the rays that reach the paper (docs/evaluation.md: falsepos 12, 4000x3000 seed 7).
+TEST(Detector, ARingTouchingADarkNeighbourIsSplitFromIt) {
+    for (int side = 0; side < 6; ++side) {
+        SCOPED_TRACE("worker at " + std::to_string(60 * side + 20) + " degrees");
+        Canvas c(180, 180, 150);
+        MarkerPose pose;
+        pose.x = 90.4;
+        pose.y = 89.8;
+        pose.radius = 11;
+        pose.angle = 0.9 + side;
+        draw_marker(c, pose, MarkerLook{}, 5);
+        const double t = (60 * side + 20) * M_PI / 180, ct = std::cos(t), st = std::sin(t);
+        for (int y = 0; y < c.height; ++y)
+            for (int x = 0; x < c.width; ++x) {
+                const double dx = x - pose.x, dy = y - pose.y;
+                const double along = ct * dx + st * dy, across = -st * dx + ct * dy;
+                const double u = (along - 2.3 * pose.radius) / (1.5 * pose.radius), v = across / (0.8 * pose.radius);
+                // Over the paper, up to the ring's edge, never over the print itself.
+                if (u * u + v * v <= 1.0 && std::hypot(dx, dy) > pose.radius) c.at(x, y) = 55;
+            }
+        gaussian_blur(c, 0.8);
+        const Image8 img = to_image8(c);
+
+        DetectorParams p;
+        p.split_touching_rings = false;
+        CircleDetector whole(p);
+        EXPECT_TRUE(whole.detect(img.view()).empty()) << "the ring must touch the worker";
+
+        CircleDetector det;
+        const std::vector<Detection> d = det.detect(img.view());
+        ASSERT_EQ(d.size(), 1u);
+        EXPECT_EQ(det.stats().split_rings, 1);
+        EXPECT_LT(std::hypot(d[0].x - pose.x, d[0].y - pose.y), 0.25);
+        EXPECT_NEAR(d[0].outer.a, pose.radius, 0.6);
+        EXPECT_EQ(d[0].id, 1);
+    }
+}

@@ -70,8 +70,10 @@ TEST(ConvTracker, RecoversThePositionUnderHalfOcclusion) {
     ASSERT_EQ(d.size(), 1u);
     ConvTracker conv;
     conv.init(d[0].outer, MarkerFamily::WhyCode);
-    // A bee covers half of the marker (its edge runs through the centre).
-    const Frame hidden = render(rng, bg, 81.7, 59.2, 20, 40);  // the bee's tail edge at the centre
+    // A bee covers half of the marker (52 % of its disc: her tail end at the centre, 50 x 22 px).
+    // A narrower one (40 x 18 px, 28 % of the disc) no longer defeats the detector, which splits
+    // the ring from her.
+    const Frame hidden = render(rng, bg, 81.7, 59.2, 20, 50);
     EXPECT_TRUE(det.detect(hidden.image.view()).empty()) << "the occluded marker should defeat the detector";
     const ConvMatch m = conv.match(hidden.image.view(), 80.3, 60.6, 2 * 11);
     ASSERT_TRUE(m.valid);
@@ -116,7 +118,7 @@ TEST(Tracker, StatesGoDetectedTrackedLostAndDetectedAgain) {
     };
     double x = 70, y = 80;
     for (int i = 0; i < 4; ++i) step(x += 1.0, y, 0, 0);            // visible
-    for (int i = 0; i < 4; ++i) step(x += 1.0, y, 20, 40);          // half hidden by a bee
+    for (int i = 0; i < 4; ++i) step(x += 1.0, y, 24, 50);          // a third hidden by a bee (the detector fails)
     for (int i = 0; i < 14; ++i) step(x, y, 0, 60);                 // fully hidden
     for (int i = 0; i < 3; ++i) step(x += 1.0, y, 0, 0);            // visible again
     for (int i = 0; i < 4; ++i) {
@@ -298,6 +300,41 @@ TEST(Tracker, ACutToAnotherPlaceJumpsToTheMarkerInTheFirstFrame) {
         const MarkerResult m = tracker.process(f.image.view()).markers.at(0);
         EXPECT_EQ(m.state, TrackState::Detected) << "frame " << i << " after the cut";
         EXPECT_LT(std::hypot(m.x - f.x, m.y - f.y), 0.5) << i;
+    }
+}
+
+// The same cut, to a view in which a worker leaving the marker still touches its ring (she
+// covers the paper on one side, not the print): the detector splits the ring from her, and the
+// track jumps there in the first frame (docs/evaluation.md: falsepos seed 12).
+TEST(Tracker, ACutToAMarkerTouchedByAWorkerFindsItInTheFirstFrame) {
+    for (const bool split : {false, true}) {
+        SCOPED_TRACE(split ? "split" : "no split");
+        std::mt19937 rng(33);
+        const Canvas here = textured(220, 170, rng), elsewhere = textured(220, 170, rng);
+        TrackerParams p;
+        p.detector.split_touching_rings = split;
+        Tracker tracker(p);
+        for (int i = 0; i < 3; ++i) {
+            const Frame f = render(rng, here, 60.0 + i, 70.0, 0, 0);
+            ASSERT_EQ(tracker.process(f.image.view()).markers.at(0).state, TrackState::Detected) << i;
+        }
+        Canvas c = elsewhere;
+        const double x = 150.3, y = 110.6;
+        draw_test_marker(c, x, y);
+        for (int py = 0; py < c.height; ++py)
+            for (int px = 0; px < c.width; ++px) {
+                const double u = (px - x - 24.0) / 16.0, v = (py - y + 3.0) / 9.0;
+                if (u * u + v * v <= 1 && std::hypot(px - x, py - y) > 11) c.at(px, py) = 18;
+            }
+        const Image8 img = photograph(c, rng);
+        const MarkerResult m = tracker.process(img.view()).markers.at(0);
+        if (!split) {
+            EXPECT_EQ(m.state, TrackState::Lost) << "the worker must defeat the whole ring";
+            continue;
+        }
+        EXPECT_EQ(m.state, TrackState::Detected);
+        EXPECT_LT(std::hypot(m.x - x, m.y - y), 0.5);
+        EXPECT_EQ(tracker.detector_stats().split_rings, 1);
     }
 }
 

@@ -43,6 +43,7 @@ struct DetectorStats {
                  rejected_concentricity = 0, rejected_circularity = 0, rejected_inner_filter = 0,
                  rejected_radius = 0, rejected_profile = 0, rejected_code = 0, rejected_duplicate = 0;
     std::int64_t accepted = 0;
+    std::int64_t split_rings = 0;        // of those, rings split from a touching dark neighbour
     void clear() { *this = DetectorStats{}; }
 };
 
@@ -64,9 +65,11 @@ public:
                 std::vector<Detection>& out, bool full_frame = true);
     std::vector<Detection> detect(const ImageView& image, const std::vector<SearchHint>& hints = {});
     // The same with the full-frame sweep cut to at most `max_passes` thresholds (>= 1): a quick
-    // look at the whole frame, for a tracker that only checks whether a marker jumped.
+    // look at the whole frame, for a tracker that only checks whether a marker jumped. With
+    // `split_rings` false this call splits no ring from a touching neighbour
+    // (params().split_touching_rings): a tracker that holds its marker needs none.
     void detect(const ImageView& image, const std::vector<SearchHint>& hints, std::vector<Detection>& out,
-                bool full_frame, int max_passes);
+                bool full_frame, int max_passes, bool split_rings = true);
 
     // Local search only: around the hint, at its threshold and then the sweep. No full frame.
     bool detect_near(const ImageView& image, const SearchHint& hint, Detection& out);

@@ -84,6 +84,12 @@ struct DetectorParams {
     // many bits read weakly.)
     double weak_code_purity = 0.5;
     double weak_code_confidence = 0.7;
+    // Full-frame search: split a ring from a dark neighbour it touches (a worker leaving the
+    // marker). When a dark segment fails as a ring, each hole of it is tried as the white
+    // centre, with the ring inside the outer edge found on rays from it. Finds a marker whose
+    // ring runs into a worker's body in the first frame of a shot; costs up to a third more
+    // full-frame time (docs/method.md).
+    bool split_touching_rings = true;
     // Replace the binary centroid by an edge-weighted sub-pixel centre. Costs O(marker area).
     bool subpixel_refine = true;
     // Fill Detection::appearance, teeth_appearance and rim_step (appearance.h, 0.05 ms per
