@@ -105,15 +105,18 @@ int main(int argc, char** argv) {
     const double full_ms = time_ms([&] { det.detect(view, {}, out, true); }, 5);
     std::printf("| detector, full frame, marker present | %.2f | %lld |\n", full_ms,
                 static_cast<long long>(det.stats().pixels_classified));
-    // The tracker's search while no marker is held: six thresholds over a frame without one.
+    // The tracker's search while no marker is held, over a frame without one: six thresholds,
+    // nine candidates wanted (one marker and the tracker's spares), so look-alikes found on
+    // the comb do not end it early.
     const Image8 empty = to_image8(synth::render_comb(w, h, cp).canvas);
     for (const bool split : {false, true}) {
         DetectorParams tp = tracking_detector_params();
+        tp.max_markers = 9;
         tp.split_touching_rings = split;
         CircleDetector lost(tp);
         const double ms = time_ms([&] { lost.detect(empty.view(), {}, out, true, 6); }, 3);
-        std::printf("| detector, full frame, no marker, 6 thresholds%s | %.2f | %lld |\n",
-                    split ? ", rings split from touching neighbours" : "", ms,
+        std::printf("| detector, full frame, no marker, 6 thresholds%s, look-alikes found: %zu | %.2f | %lld |\n",
+                    split ? ", rings split from touching neighbours" : "", out.size(), ms,
                     static_cast<long long>(lost.stats().pixels_classified));
     }
     return 0;
