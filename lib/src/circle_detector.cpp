@@ -55,10 +55,9 @@ struct CircleDetector::Impl {
     std::vector<Detection> found;
     std::vector<std::array<double, 2>> edge_points;  // scratch of the ring split
 
-    // Set during the full-frame search, the only one that splits rings: near a followed marker
-    // the tracker's kernels see through a worker touching it. split_allowed: the caller's say.
-    bool whole_frame = false;
-    bool split_allowed = true;
+    // Set during a full-frame search that the caller lets split rings (the only search that
+    // does: near a followed marker the tracker's kernels see through a worker touching it).
+    bool splitting = false;
     int global_threshold = -1;  // -1: not yet known
     int sweep_index = 0;
     PixelFormat last_format = PixelFormat::Gray8;
@@ -96,6 +95,12 @@ struct CircleDetector::Impl {
     }
 
     static constexpr int kBrightSeedReach = 3;  // px
+
+    // Ring pixels per centre pixel of an ideal marker of the family.
+    double ring_to_centre() const {
+        const double f_in = inner_area_fraction(p.family);
+        return (1.0 - f_in) / f_in;
+    }
 
     double max_radius() const {
         return p.max_radius > 0 ? p.max_radius : 0.5 * std::max(W, H);
@@ -270,7 +275,7 @@ struct CircleDetector::Impl {
         bool too_much_ring = false;
         int sx = static_cast<int>(std::lround(ocx)), sy = static_cast<int>(std::lround(ocy));
         if (sx > o.min_x && sx < o.max_x && sy > o.min_y && sy < o.max_y && bright_seed(img, thr, o, sx, sy)) {
-            const double expected_ratio = (1.0 - inner_area_fraction(p.family)) / inner_area_fraction(p.family);
+            const double expected_ratio = ring_to_centre();
             const Box inside{o.min_x + 1, o.min_y + 1, o.max_x - 1, o.max_y - 1};
             const Fill<Pixel> centre =
                 fill(img, sx, sy, false, thr, inside, 2.0 * o.m.n / expected_ratio + 16, true);
@@ -289,7 +294,7 @@ struct CircleDetector::Impl {
         // the split then looks for its centre.
         const bool merged = why == &stats.rejected_no_centre || (why == &stats.rejected_area_ratio && too_much_ring) ||
                             why == &stats.rejected_concentricity || why == &stats.rejected_circularity;
-        if (merged && p.split_touching_rings && whole_frame && split(img, any, ring, thr, out)) {
+        if (merged && p.split_touching_rings && splitting && split(img, any, ring, thr, out)) {
             ++stats.split_rings;
             ++stats.accepted;
             return true;
@@ -313,7 +318,7 @@ struct CircleDetector::Impl {
         const Segment& o = ring.seg;
         if (double(o.width()) * o.height() > kSplitMaxBox) return false;
         const double f_in = inner_area_fraction(p.family);
-        const double expected_ratio = (1.0 - f_in) / f_in;
+        const double expected_ratio = ring_to_centre();
         const double min_core = std::max({3.0, p.min_segment_pixels * 0.3, 0.5 * f_in * M_PI * p.min_radius * p.min_radius});
         const double max_core = o.m.n / expected_ratio * 2 + 16;
         if (o.m.n < expected_ratio * min_core) return false;  // too small to hold a ring
@@ -325,11 +330,11 @@ struct CircleDetector::Impl {
         for (std::size_t k = o.run_begin; k < o.run_end; ++k) {
             const Run r = runs[k];  // a copy: the hole fills append to the run store
             const int x = r.x1 + 1, y = r.y;
-            if (y < inside.y0 || y > inside.y1 || x > inside.x1) continue;
+            // A centre is at least three pixels wide on some row; narrower gaps are noise.
+            if (y < inside.y0 || y > inside.y1 || x + 2 > inside.x1) continue;
             const Pixel* row = img.row(y);
             const std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(y) * W;
-            // A centre is at least three pixels wide on some row; narrower gaps are noise.
-            if (x + 2 > inside.x1 || (lrow[x] >> kEpochShift) == epoch) continue;
+            if ((lrow[x] >> kEpochShift) == epoch) continue;
             stats.pixels_classified += 3;
             if (int(row[x]) < thr || int(row[x + 1]) < thr || int(row[x + 2]) < thr) continue;
             // Inside a hole the row meets the ring again to the right; a gap open to the edge of
@@ -456,8 +461,7 @@ struct CircleDetector::Impl {
         Moments rm;
         double rsum = 0;
         const double ec = std::cos(e.axis_angle), es = std::sin(e.axis_angle);
-        const double ea = e.a, eb = e.b;
-        const double reach = ea + 1;
+        const double reach = e.a + 1;
         const int y0 = std::max(0, static_cast<int>(std::floor(e.y - reach)));
         const int y1 = std::min(H - 1, static_cast<int>(std::ceil(e.y + reach)));
         const int x0 = std::max(0, static_cast<int>(std::floor(e.x - reach)));
@@ -470,7 +474,7 @@ struct CircleDetector::Impl {
                 bool in = false;
                 if (x <= x1 && int(row[x]) < thr) {
                     const double dx = x - e.x;
-                    const double u = (ec * dx + es * dy) / ea, v = (-es * dx + ec * dy) / eb;
+                    const double u = (ec * dx + es * dy) / e.a, v = (-es * dx + ec * dy) / e.b;
                     in = u * u + v * v <= 1.0;
                 }
                 if (in) {
@@ -498,8 +502,7 @@ struct CircleDetector::Impl {
                          const Fill<Pixel>& centre, int thr, Detection& out) {
         const Segment& in = centre.seg;
         const double min_px = p.min_segment_pixels;
-        const double f_in = inner_area_fraction(p.family);
-        const double expected_ratio = (1.0 - f_in) / f_in;  // ring pixels per centre pixel
+        const double expected_ratio = ring_to_centre();
         if (in.m.n < std::max(3.0, min_px * 0.3)) return &stats.rejected_size;
 
         const double q = rm.n / (expected_ratio * in.m.n);
@@ -650,9 +653,10 @@ struct CircleDetector::Impl {
     template <class Pixel>
     bool try_seed(const ImageViewT<Pixel>& img, const ImageView& any, int x, int y, int thr, const Box& box,
                   Detection& out) {
-        // The ring's runs are kept while it is examined: the split looks for holes beside them.
+        // A ring that may be split keeps its runs while it is examined: the split looks for
+        // holes beside them.
         const std::size_t mark = runs.size();
-        const Fill<Pixel> ring = fill(img, x, y, true, thr, box, 1e18, true);
+        const Fill<Pixel> ring = fill(img, x, y, true, thr, box, 1e18, splitting);
         const bool ok = ring.seg.m.n > 0 && examine(img, any, ring, thr, out);
         runs.resize(mark);
         return ok;
@@ -737,7 +741,7 @@ struct CircleDetector::Impl {
     }
 
     template <class Pixel>
-    void full(const ImageViewT<Pixel>& img, const ImageView& any, int wanted, int max_passes) {
+    void full(const ImageViewT<Pixel>& img, const ImageView& any, int wanted, int max_passes, bool split_rings) {
         const Box box{0, 0, W - 1, H - 1};
         const int range = any.max_value() + 1;
         const int base = global_threshold >= 0 ? global_threshold : range / 2;
@@ -755,22 +759,22 @@ struct CircleDetector::Impl {
             }
             const int thr = std::clamp(base + offset * range / 16, 1, range - 1);
             ++stats.full_frame_passes;
-            whole_frame = split_allowed;
+            splitting = split_rings;
             wanted -= scan(img, any, thr, box, full_step(), false, 0, 0, 0, wanted);
-            whole_frame = false;
+            splitting = false;
         }
     }
 
     template <class Pixel>
     void detect(const ImageViewT<Pixel>& img, const ImageView& any, const std::vector<SearchHint>& hints,
-                bool full_frame, int max_passes) {
+                bool full_frame, int max_passes, bool split_rings) {
         for (const SearchHint& h : hints) {
             if (static_cast<int>(found.size()) >= p.max_markers) break;
             if (!(h.x >= 0 && h.y >= 0 && h.x < W && h.y < H)) continue;
             near(img, any, h);
         }
         const int missing = p.max_markers - static_cast<int>(found.size());
-        if (missing > 0 && full_frame) full(img, any, missing, max_passes);
+        if (missing > 0 && full_frame) full(img, any, missing, max_passes, split_rings);
         if (!found.empty()) {
             // The next full search starts from the threshold that worked.
             global_threshold = found.front().threshold;
@@ -828,15 +832,14 @@ void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint
 void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint>& hints,
                             std::vector<Detection>& out, bool full_frame, int max_passes, bool split_rings) {
     Impl& m = *impl_;
-    m.split_allowed = split_rings;
     m.stats.clear();
     m.found.clear();
     out.clear();
     if (image.empty() || image.width < 3 || image.height < 3) return;
     m.prepare(image.width, image.height, image.format);
     max_passes = std::max(1, max_passes);
-    if (image.format == PixelFormat::Gray8) m.detect(image.as8(), image, hints, full_frame, max_passes);
-    else m.detect(image.as16(), image, hints, full_frame, max_passes);
+    if (image.format == PixelFormat::Gray8) m.detect(image.as8(), image, hints, full_frame, max_passes, split_rings);
+    else m.detect(image.as16(), image, hints, full_frame, max_passes, split_rings);
     out = m.found;
 }
 

@@ -87,8 +87,8 @@ struct DetectorParams {
     // Full-frame search: split a ring from a dark neighbour it touches (a worker leaving the
     // marker). When a dark segment fails as a ring, each hole of it is tried as the white
     // centre, with the ring inside the outer edge found on rays from it. Finds a marker whose
-    // ring runs into a worker's body in the first frame of a shot; costs up to a third more
-    // full-frame time (docs/method.md).
+    // ring runs into a worker's body in the first frame of a shot; makes a full-frame search
+    // about 1.6 times as costly (docs/evaluation.md, Speed).
     bool split_touching_rings = true;
     // Replace the binary centroid by an edge-weighted sub-pixel centre. Costs O(marker area).
     bool subpixel_refine = true;
