@@ -44,10 +44,11 @@ struct Zncc {
 
 template <class Pixel>
 Appearance match(const ImageViewT<Pixel>& img, const Ellipse& e, double angle, MarkerFamily family, int bits,
-             std::uint32_t word) {
+             std::uint32_t word, std::uint32_t visible_rays) {
     const double ux = std::cos(e.axis_angle), uy = std::sin(e.axis_angle);
     Zncc all, teeth;
     std::array<double, kAngles> rim_step{};
+    int rims = 0;
     for (int k = 0; k < kAngles; ++k) {
         // Ellipse parameter t from the major axis; the marker-frame angle of that point is its
         // image direction less the marker's orientation (the affine view's angular distortion
@@ -56,6 +57,10 @@ Appearance match(const ImageViewT<Pixel>& img, const Ellipse& e, double angle, M
         const double ct = std::cos(t), st = std::sin(t);
         const double phi = e.axis_angle + t - angle;
         const double cu = std::cos(phi), sv = std::sin(phi);
+        if (visible_rays != ~0u) {
+            const int ray = static_cast<int>(std::lround((e.axis_angle + t) * 32 / (2 * M_PI))) & 31;
+            if (!(visible_rays >> ray & 1u)) continue;
+        }
         for (double f : kRadii) {
             const double x = e.x + f * (e.a * ct * ux - e.b * st * uy);
             const double y = e.y + f * (e.a * ct * uy + e.b * st * ux);
@@ -71,25 +76,26 @@ Appearance match(const ImageViewT<Pixel>& img, const Ellipse& e, double angle, M
             return detail::bilinear(img, e.x + f * (e.a * ct * ux - e.b * st * uy), e.y + f * (e.a * ct * uy + e.b * st * ux), v);
         };
         if (!at(kPaperSample, paper) || !at(kBeyondSample, beyond)) return {};
-        rim_step[static_cast<std::size_t>(k)] = paper - beyond;
+        rim_step[static_cast<std::size_t>(rims++)] = paper - beyond;
     }
+    if (rims == 0) return {};
     Appearance out;
     out.print = all.value();
     out.teeth = family == MarkerFamily::WhyCode ? teeth.value() : out.print;
     // The median step, so that bees and wings over part of the rim do not count.
-    std::nth_element(rim_step.begin(), rim_step.begin() + kAngles / 2, rim_step.end());
+    std::nth_element(rim_step.begin(), rim_step.begin() + rims / 2, rim_step.begin() + rims);
     const double span = all.gain();
-    out.rim = span > 0 ? rim_step[kAngles / 2] / span : 0.0;
+    out.rim = span > 0 ? rim_step[static_cast<std::size_t>(rims / 2)] / span : 0.0;
     return out;
 }
 
 }  // namespace
 
 Appearance appearance_match(const ImageView& image, const Ellipse& outer, double angle, MarkerFamily family,
-                           int bits, std::uint32_t word) {
+                           int bits, std::uint32_t word, std::uint32_t visible_rays) {
     if (image.empty() || !(outer.a > 0 && outer.b > 0)) return {};
-    if (image.format == PixelFormat::Gray8) return match(image.as8(), outer, angle, family, bits, word);
-    return match(image.as16(), outer, angle, family, bits, word);
+    if (image.format == PixelFormat::Gray8) return match(image.as8(), outer, angle, family, bits, word, visible_rays);
+    return match(image.as16(), outer, angle, family, bits, word, visible_rays);
 }
 
 }  // namespace whycomb

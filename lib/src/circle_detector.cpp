@@ -488,9 +488,88 @@ struct CircleDetector::Impl {
         }
         stats.pixels_classified += static_cast<std::int64_t>(x1 - x0 + 1) * (y1 - y0 + 1);
         if (rm.n < 1) return false;
-        if (verify(img, any, rm, rsum, hole, thr, out)) return false;
+        if (verify(img, any, rm, rsum, hole, thr, out)) {
+            return p.accept_partly_covered && verify_partly_covered(img, any, hole, rsum / rm.n, e, thr, out);
+        }
         out.x = e.x;
         out.y = e.y;
+        return true;
+    }
+
+    // A ring split from a neighbour that also covers part of its white centre: verify()'s ring
+    // and centre tests count the neighbour in. The outer edge fitted on the rays that reach the
+    // paper is the marker's, though, so the rest is checked against it: the visible centre lies
+    // within the printed white zone and fills part of it, the ring zone is dark, the code reads
+    // cleanly, and the print matches in the directions where the rim was seen
+    // (Detection::visible_rays). With half of the evidence hidden, the code and print must read
+    // better than a whole marker's need to (detector_params.h).
+    template <class Pixel>
+    bool verify_partly_covered(const ImageViewT<Pixel>& img, const ImageView& any, const Fill<Pixel>& hole,
+                               double mean_dark, const Ellipse& e, int thr, Detection& out) {
+        const Segment& in = hole.seg;
+        if (p.family != MarkerFamily::WhyCode || e.a < p.min_radius) return false;
+        const InnerRange zone = effective_inner_range(p);
+        const double d = inner_segment_d(runs, in, e);
+        if (d < zone.min || d > zone.max) return false;
+        const double fill = in.m.n / (M_PI * e.a * e.b * inner_area_fraction(p.family));
+        if (fill < 0.4 || fill > 1.2) return false;
+        const MarkerProfile profile = measure_profile(any, e, p.family, thr);
+        if (profile.ring_dark < p.min_profile) return false;
+        const double mean_bright = hole.value_sum / in.m.n;
+        const CodeReading cr = reader.read(any, e, mean_dark, mean_bright);
+        if (cr.id == 0 || cr.confidence < p.covered_min_code_confidence || cr.purity < p.covered_min_code_purity)
+            return false;
+        // Where the rim is seen, the ring must show its full width (0.6-1 R) inside it.
+        std::uint32_t rays = 0;
+        int full_width = 0;
+        double sq = 0;
+        const double ec = std::cos(e.axis_angle), es = std::sin(e.axis_angle);
+        for (const auto& q : edge_points) {
+            const double dx = q[0] - e.x, dy = q[1] - e.y;
+            const double u = (ec * dx + es * dy) / e.a, w = (-es * dx + ec * dy) / e.b;
+            sq += std::pow(std::sqrt(u * u + w * w) - 1.0, 2);
+            const double t = std::atan2(dy, dx);
+            rays |= 1u << (static_cast<int>(std::lround(t * 32 / (2 * M_PI))) & 31);
+            bool dark = true;
+            for (const double f : {0.72, 0.8, 0.88}) {
+                double v;
+                dark = dark && detail::bilinear(img, e.x + f * dx, e.y + f * dy, v) && v < thr;
+            }
+            full_width += dark;
+        }
+        stats.pixels_classified += 3 * static_cast<std::int64_t>(edge_points.size());
+        if (full_width < 0.9 * static_cast<double>(edge_points.size())) return false;
+        // And its edge as round there as a whole marker's must be all round (verify()).
+        if (!(std::sqrt(sq / static_cast<double>(edge_points.size())) <= p.edge_rms_abs + p.edge_rms_px / e.a))
+            return false;
+        const Appearance a =
+            appearance_match(any, e, cr.angle, p.family, p.bits, reader.necklace().word(cr.id), rays);
+        // The rays that reached the paper must also find the sticker's cut edge beyond it.
+        if (!(a.print >= p.covered_min_print && a.teeth >= p.covered_min_print && a.rim >= p.covered_min_rim))
+            return false;
+
+        out = Detection{};
+        out.outer = e;
+        out.x = e.x;
+        out.y = e.y;
+        out.id = p.decode_id ? cr.id : 0;
+        out.angle = cr.angle;
+        out.id_confidence = cr.confidence;
+        out.code_purity = cr.purity;
+        out.threshold = static_cast<int>(std::lround(0.5 * (mean_dark + mean_bright)));
+        out.inner_d = d;
+        out.area_ratio = fill;
+        out.circularity = 1.0;
+        out.core_bright = profile.core_bright;
+        out.ring_dark = profile.ring_dark;
+        out.edge_rms = NAN;
+        out.contrast = (mean_bright - mean_dark) / any.max_value();
+        out.appearance = a.print;
+        out.teeth_appearance = a.teeth;
+        out.rim_step = a.rim;
+        out.visible_rays = rays;
+        out.inner_pixels = static_cast<std::int64_t>(in.m.n);
+        ++stats.partly_covered;
         return true;
     }
 
@@ -811,6 +890,11 @@ std::string validate(const DetectorParams& p) {
     if (p.threshold_attempts < 1 || p.threshold_attempts > 32) return "threshold_attempts must be 1..32";
     if (!(p.local_window_radii >= 1.0)) return "local_window_radii must be >= 1";
     if (p.scan_step < 0) return "scan_step must be >= 0";
+    if (!(p.covered_min_print >= -1 && p.covered_min_print <= 1)) return "covered_min_print must be -1..1";
+    if (!(p.covered_min_rim >= 0 && p.covered_min_rim <= 2)) return "covered_min_rim must be 0..2";
+    if (!(p.covered_min_code_confidence >= 0 && p.covered_min_code_confidence <= 1) ||
+        !(p.covered_min_code_purity >= 0 && p.covered_min_code_purity <= 1))
+        return "covered code settings must be 0..1";
     return {};
 }
 

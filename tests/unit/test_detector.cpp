@@ -389,3 +389,59 @@ TEST(Detector, ARingTouchingADarkNeighbourIsSplitFromIt) {
         EXPECT_EQ(d[0].id, 1);
     }
 }
+
+// A worker over one side of the marker that also covers part of its white centre (4000x3000
+// seed 7, frame 14): the ring and centre tests count her in, so the marker is verified from the
+// outer edge on the rays that reach the paper, the code, and the print where its rim is seen.
+// Where she hides the half of the code that tells its reading, it must stay unreported.
+TEST(Detector, AMarkerWithPartOfItsCentreCoveredIsFoundFromWhatShows) {
+    int found = 0;
+    for (int side = 0; side < 16; ++side) {
+        SCOPED_TRACE("worker at " + std::to_string(22.5 * side + 10) + " degrees");
+        Canvas c(180, 180, 150);
+        MarkerPose pose;
+        pose.x = 90.3;
+        pose.y = 89.6;
+        pose.radius = 11;
+        pose.angle = 0.4;
+        for (int y = 0; y < c.height; ++y)  // the queen's thorax, darker than the sticker's paper
+            for (int x = 0; x < c.width; ++x)
+                if (std::hypot(x - pose.x, y - pose.y) < 2.2 * pose.radius) c.at(x, y) = 80;
+        draw_marker(c, pose, MarkerLook{}, 5);
+        const double t = (22.5 * side + 10) * M_PI / 180, ct = std::cos(t), st = std::sin(t);
+        for (int y = 0; y < c.height; ++y)
+            for (int x = 0; x < c.width; ++x) {
+                const double dx = x - pose.x, dy = y - pose.y;
+                const double along = ct * dx + st * dy, across = -st * dx + ct * dy;
+                // Her body's edge crosses the white centre 0.15 radii from the middle.
+                const double u = (along - 2.0 * pose.radius) / (1.85 * pose.radius), v = across / (1.5 * pose.radius);
+                if (u * u + v * v <= 1.0) c.at(x, y) = 18;
+            }
+        gaussian_blur(c, 0.8);
+        const Image8 img = to_image8(c);
+
+        DetectorParams p;
+        p.accept_partly_covered = false;
+        CircleDetector whole(p);
+        if (!whole.detect(img.view()).empty()) continue;  // she leaves enough of the centre
+
+        CircleDetector det;
+        const std::vector<Detection> d = det.detect(img.view());
+        ASSERT_LE(d.size(), 1u);
+        if (d.empty()) continue;
+        ++found;
+        EXPECT_TRUE(d[0].partly_covered());
+        EXPECT_EQ(det.stats().partly_covered, 1);
+        // Her blurred edge bends the rays beside her: less exact than a whole marker's fit.
+        EXPECT_LT(std::hypot(d[0].x - pose.x, d[0].y - pose.y), 1.0);
+        EXPECT_NEAR(d[0].outer.a, pose.radius, 0.8);
+        EXPECT_EQ(d[0].id, 1);
+        EXPECT_LT(angle_error(d[0].angle, pose.angle), 0.4);
+        EXPECT_GE(d[0].appearance, 0.9);
+        const int rays = __builtin_popcount(d[0].visible_rays);
+        EXPECT_GE(rays, 16);
+        EXPECT_LE(rays, 24) << "her side is not seen";
+    }
+    // From most other sides she hides the half of the code that tells its reading.
+    EXPECT_GE(found, 2);
+}

@@ -44,6 +44,7 @@ struct DetectorStats {
                  rejected_radius = 0, rejected_profile = 0, rejected_code = 0, rejected_duplicate = 0;
     std::int64_t accepted = 0;
     std::int64_t split_rings = 0;        // of those, rings split from a touching dark neighbour
+    std::int64_t partly_covered = 0;     // of those, with part of the centre covered too
     void clear() { *this = DetectorStats{}; }
 };
 

@@ -90,6 +90,15 @@ struct DetectorParams {
     // ring runs into a worker's body in the first frame of a shot; makes a full-frame search
     // about 1.6 times as costly (docs/evaluation.md, Speed).
     bool split_touching_rings = true;
+    // A split ring whose neighbour also covers part of the white centre is verified from its
+    // fitted outer edge, the code and the print where that edge was seen
+    // (Detection::visible_rays). Both must read more clearly than a whole marker's need to: a
+    // half-seen comb structure reads a masked print of up to about 0.86 (docs/evaluation.md).
+    bool accept_partly_covered = true;
+    double covered_min_print = 0.9;            // print and code-annulus correlation (appearance.h)
+    double covered_min_rim = 0.5;              // the sticker's edge on the thorax (appearance.h)
+    double covered_min_code_confidence = 0.9;  // code_reader.h
+    double covered_min_code_purity = 0.8;
     // Replace the binary centroid by an edge-weighted sub-pixel centre. Costs O(marker area).
     bool subpixel_refine = true;
     // Fill Detection::appearance, teeth_appearance and rim_step (appearance.h, 0.05 ms per
