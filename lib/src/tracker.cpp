@@ -152,13 +152,18 @@ struct Tracker::Impl {
 
     // Whether a detection can be the marker a slot follows: the same ID when both are read, a
     // similar size, and a reading quality not far below the marker's own (`min_quality` of it).
-    bool same_marker(const Slot& s, const Detection& d, double min_quality) const {
+    bool same_marker(const Slot& s, const Detection& d, double min_quality, double size_tolerance = kSizeTolerance) const {
         if (s.r.id != 0 && d.id != 0 && d.id != s.r.id) return false;
-        if (s.r.a > 0 && std::abs(d.outer.a / s.r.a - 1.0) > kSizeTolerance) return false;
+        if (s.r.a > 0 && std::abs(d.outer.a / s.r.a - 1.0) > size_tolerance) return false;
         if (s.quality > 0 && quality(d) < min_quality * s.quality) return false;
         return true;
     }
     static constexpr double kSizeTolerance = 0.3;   // marker radius may change by tilt and zoom
+    // A jump across the frame keeps the camera and its scale: the queen's detected radius stays
+    // within -8..+3 % of the printed one (`falsepos` seed 1, `occluded` seed 4), while a ring of
+    // debris with a leg across it, 0.75-0.8 of her size, read as her code after a cut to a shot
+    // without her (unseen `falsepos` seed 15).
+    static constexpr double kFarSizeTolerance = 0.15;
     static constexpr double kNearQuality = 0.5;     // partial occlusion halves a reading at most
     static constexpr double kFarQuality = 0.3;      // a re-acquisition elsewhere, perhaps under
                                                     // thicker fog (it must also look like a
@@ -322,7 +327,7 @@ struct Tracker::Impl {
         for (std::size_t k = 0; k < dets.size(); ++k) {
             if (used[k] || !id_acceptable(dets[k].id)) continue;
             if (std::hypot(dets[k].x - px, dets[k].y - py) <= gate) continue;
-            if (!same_marker(s, dets[k], far_quality())) continue;
+            if (!same_marker(s, dets[k], far_quality(), kFarSizeTolerance)) continue;
             if (p.method == Method::WhyComb && !acquirable(k)) continue;
             const double q = quality(dets[k]);
             if (q > best_q) { best_q = q; best = static_cast<int>(k); }

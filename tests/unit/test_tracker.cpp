@@ -303,6 +303,40 @@ TEST(Tracker, ACutToAnotherPlaceJumpsToTheMarkerInTheFirstFrame) {
     }
 }
 
+// A cut keeps the camera and its scale. After a cut to a shot without the queen, a ring of
+// debris with a leg across it, 0.75-0.8 of her size, read as her 2-bit code and took her track
+// for 101 frames (unseen `falsepos` seed 15); a jump must find her size again. Her own
+// detections stay within -8..+3 % of it, so a marker 7 % smaller is still taken.
+TEST(Tracker, ACutDoesNotJumpToAMarkerOfAnotherSize) {
+    for (const double radius : {8.6, 10.2}) {
+        SCOPED_TRACE("radius " + std::to_string(radius));
+        std::mt19937 rng(34);
+        const Canvas here = textured(220, 170, rng), elsewhere = textured(220, 170, rng);
+        Tracker tracker;
+        for (int i = 0; i < 3; ++i) {
+            const Frame f = render(rng, here, 60.0 + i, 70.0, 0, 0);
+            ASSERT_EQ(tracker.process(f.image.view()).markers.at(0).state, TrackState::Detected) << i;
+        }
+        for (int i = 0; i < 4; ++i) {
+            Canvas c = elsewhere;
+            MarkerPose pose;
+            pose.x = 150.0 + i;
+            pose.y = 110.0;
+            pose.radius = radius;
+            pose.angle = 0.3;
+            draw_marker(c, pose, MarkerLook{}, 3);
+            const Image8 img = photograph(c, rng);
+            const MarkerResult m = tracker.process(img.view()).markers.at(0);
+            if (radius < 9) {
+                EXPECT_EQ(m.state, TrackState::Lost) << "frame " << i << " after the cut";
+            } else {
+                EXPECT_EQ(m.state, TrackState::Detected) << "frame " << i << " after the cut";
+                EXPECT_LT(std::hypot(m.x - pose.x, m.y - pose.y), 0.5) << i;
+            }
+        }
+    }
+}
+
 // The same cut, to a view in which a worker leaving the marker still touches its ring (she
 // covers the paper on one side, not the print): the detector splits the ring from her, and the
 // track jumps there in the first frame (docs/evaluation.md: falsepos seed 12).
