@@ -499,10 +499,10 @@ struct CircleDetector::Impl {
     // A ring split from a neighbour that also covers part of its white centre: verify()'s ring
     // and centre tests count the neighbour in. The outer edge fitted on the rays that reach the
     // paper is the marker's, though, so the rest is checked against it: the visible centre lies
-    // within the printed white zone and fills part of it, the ring zone is dark, the code reads
-    // cleanly, and the print matches in the directions where the rim was seen
-    // (Detection::visible_rays). With half of the evidence hidden, the code and print must read
-    // better than a whole marker's need to (detector_params.h).
+    // within the printed white zone and fills part of it, the code reads cleanly, and where the
+    // rim was seen (Detection::visible_rays) the marker looks whole: a round edge, a full-width
+    // ring, the print and the sticker's edge. With half of the evidence hidden, the code and
+    // print must read better than a whole marker's need to (detector_params.h).
     template <class Pixel>
     bool verify_partly_covered(const ImageViewT<Pixel>& img, const ImageView& any, const Fill<Pixel>& hole,
                                double mean_dark, const Ellipse& e, int thr, Detection& out) {
@@ -540,8 +540,8 @@ struct CircleDetector::Impl {
         stats.pixels_classified += 3 * static_cast<std::int64_t>(edge_points.size());
         if (full_width < 0.9 * static_cast<double>(edge_points.size())) return false;
         // And its edge as round there as a whole marker's must be all round (verify()).
-        if (!(std::sqrt(sq / static_cast<double>(edge_points.size())) <= p.edge_rms_abs + p.edge_rms_px / e.a))
-            return false;
+        const double rms = std::sqrt(sq / static_cast<double>(edge_points.size()));
+        if (!(rms <= p.edge_rms_abs + p.edge_rms_px / e.a)) return false;
         const Appearance a =
             appearance_match(any, e, cr.angle, p.family, p.bits, reader.necklace().word(cr.id), rays);
         // The rays that reached the paper must also find the sticker's cut edge beyond it.
@@ -558,11 +558,10 @@ struct CircleDetector::Impl {
         out.code_purity = cr.purity;
         out.threshold = static_cast<int>(std::lround(0.5 * (mean_dark + mean_bright)));
         out.inner_d = d;
-        out.area_ratio = fill;
-        out.circularity = 1.0;
+        out.area_ratio = out.circularity = out.centre_offset = out.code_residual = NAN;  // the cover counts in
         out.core_bright = profile.core_bright;
         out.ring_dark = profile.ring_dark;
-        out.edge_rms = NAN;
+        out.edge_rms = rms;
         out.contrast = (mean_bright - mean_dark) / any.max_value();
         out.appearance = a.print;
         out.teeth_appearance = a.teeth;

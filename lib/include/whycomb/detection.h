@@ -41,7 +41,8 @@ struct Detection {
     // Of 32 directions from the centre (bit k: image angle 2 pi k / 32, x right, y down), those
     // in which the marker's rim was seen: all for a whole marker, fewer for one found with a
     // worker covering part of it (detector_params.h, accept_partly_covered). Its appearance
-    // fields then cover only those directions.
+    // fields and edge_rms then cover only those directions, and area_ratio, circularity,
+    // centre_offset and code_residual, which the cover would falsify, are NaN.
     std::uint32_t visible_rays = 0xffffffffu;
     bool partly_covered() const { return visible_rays != 0xffffffffu; }
 };
