@@ -58,8 +58,7 @@ Appearance match(const ImageViewT<Pixel>& img, const Ellipse& e, double angle, M
         const double phi = e.axis_angle + t - angle;
         const double cu = std::cos(phi), sv = std::sin(phi);
         if (visible_rays != ~0u) {
-            const int ray = static_cast<int>(std::lround((e.axis_angle + t) * 32 / (2 * M_PI))) & 31;
-            if (!(visible_rays >> ray & 1u)) continue;
+            if (!(visible_rays >> visible_ray(e.axis_angle + t) & 1u)) continue;
         }
         for (double f : kRadii) {
             const double x = e.x + f * (e.a * ct * ux - e.b * st * uy);

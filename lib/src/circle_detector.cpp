@@ -528,8 +528,7 @@ struct CircleDetector::Impl {
             const double dx = q[0] - e.x, dy = q[1] - e.y;
             const double u = (ec * dx + es * dy) / e.a, w = (-es * dx + ec * dy) / e.b;
             sq += std::pow(std::sqrt(u * u + w * w) - 1.0, 2);
-            const double t = std::atan2(dy, dx);
-            rays |= 1u << (static_cast<int>(std::lround(t * 32 / (2 * M_PI))) & 31);
+            rays |= 1u << visible_ray(std::atan2(dy, dx));
             bool dark = true;
             for (const double f : {0.72, 0.8, 0.88}) {
                 double v;

@@ -4,6 +4,7 @@
 #include "whycomb/marker_renderer.h"
 #include "whycomb/necklace.h"
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -47,6 +48,17 @@ inline Canvas textured(int w, int h, std::mt19937& rng, double blur) {
     add_noise(c, 60, rng);
     gaussian_blur(c, blur);
     return c;
+}
+
+// A dark worker bee as an ellipse of `length` px along `heading`, drawn over the canvas.
+inline void draw_bee(Canvas& c, double x, double y, double length, double width, double heading) {
+    const double ch = std::cos(heading), sh = std::sin(heading);
+    for (int py = 0; py < c.height; ++py)
+        for (int px = 0; px < c.width; ++px) {
+            const double dx = px - x, dy = py - y;
+            const double u = (ch * dx + sh * dy) / (length / 2), v = (-sh * dx + ch * dy) / (width / 2);
+            if (u * u + v * v <= 1) c.at(px, py) = 18;  // darker than the print: no threshold separates them
+        }
 }
 
 inline double angle_error(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }

@@ -408,15 +408,10 @@ TEST(Detector, AMarkerWithPartOfItsCentreCoveredIsFoundFromWhatShows) {
             for (int x = 0; x < c.width; ++x)
                 if (std::hypot(x - pose.x, y - pose.y) < 2.2 * pose.radius) c.at(x, y) = 80;
         draw_marker(c, pose, MarkerLook{}, 5);
-        const double t = (22.5 * side + 10) * M_PI / 180, ct = std::cos(t), st = std::sin(t);
-        for (int y = 0; y < c.height; ++y)
-            for (int x = 0; x < c.width; ++x) {
-                const double dx = x - pose.x, dy = y - pose.y;
-                const double along = ct * dx + st * dy, across = -st * dx + ct * dy;
-                // Her body's edge crosses the white centre 0.15 radii from the middle.
-                const double u = (along - 2.0 * pose.radius) / (1.85 * pose.radius), v = across / (1.5 * pose.radius);
-                if (u * u + v * v <= 1.0) c.at(x, y) = 18;
-            }
+        // Her body's edge crosses the white centre 0.15 radii from the middle.
+        const double t = (22.5 * side + 10) * M_PI / 180;
+        whycomb::test::draw_bee(c, pose.x + 2.0 * pose.radius * std::cos(t), pose.y + 2.0 * pose.radius * std::sin(t),
+                                3.7 * pose.radius, 3.0 * pose.radius, t);
         gaussian_blur(c, 0.8);
         const Image8 img = to_image8(c);
 

@@ -18,17 +18,7 @@ namespace {
 
 // The tests' comb: noise blurred by 3 px.
 Canvas textured(int w, int h, std::mt19937& rng) { return test::textured(w, h, rng, 3.0); }
-
-// A dark worker bee as an ellipse of `length` px along `heading`, drawn over the canvas.
-void draw_bee(Canvas& c, double x, double y, double length, double width, double heading) {
-    const double ch = std::cos(heading), sh = std::sin(heading);
-    for (int py = 0; py < c.height; ++py)
-        for (int px = 0; px < c.width; ++px) {
-            const double dx = px - x, dy = py - y;
-            const double u = (ch * dx + sh * dy) / (length / 2), v = (-sh * dx + ch * dy) / (width / 2);
-            if (u * u + v * v <= 1) c.at(px, py) = 18;  // darker than the print: no threshold separates them
-        }
-}
+using test::draw_bee;
 
 struct Frame {
     Image8 image;
@@ -36,11 +26,11 @@ struct Frame {
 };
 
 // The tests' marker: 22 px, turned by 0.3 rad.
-void draw_test_marker(Canvas& c, double x, double y, const MarkerLook& look = {}) {
+void draw_test_marker(Canvas& c, double x, double y, const MarkerLook& look = {}, double radius = 11) {
     MarkerPose pose;
     pose.x = x;
     pose.y = y;
-    pose.radius = 11;
+    pose.radius = radius;
     pose.angle = 0.3;
     draw_marker(c, pose, look, 3);
 }
@@ -319,19 +309,15 @@ TEST(Tracker, ACutDoesNotJumpToAMarkerOfAnotherSize) {
         }
         for (int i = 0; i < 4; ++i) {
             Canvas c = elsewhere;
-            MarkerPose pose;
-            pose.x = 150.0 + i;
-            pose.y = 110.0;
-            pose.radius = radius;
-            pose.angle = 0.3;
-            draw_marker(c, pose, MarkerLook{}, 3);
+            const double x = 150.0 + i, y = 110.0;
+            draw_test_marker(c, x, y, MarkerLook{}, radius);
             const Image8 img = photograph(c, rng);
             const MarkerResult m = tracker.process(img.view()).markers.at(0);
             if (radius < 9) {
                 EXPECT_EQ(m.state, TrackState::Lost) << "frame " << i << " after the cut";
             } else {
                 EXPECT_EQ(m.state, TrackState::Detected) << "frame " << i << " after the cut";
-                EXPECT_LT(std::hypot(m.x - pose.x, m.y - pose.y), 0.5) << i;
+                EXPECT_LT(std::hypot(m.x - x, m.y - y), 0.5) << i;
             }
         }
     }

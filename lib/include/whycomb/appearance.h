@@ -32,9 +32,14 @@ struct Appearance {
 // ZNCC (-1..1) of the image against the ideal print of `word` (ignored for WhyCon) at
 // orientation `angle`; `outer` gives the centre, size and tilt. NaN when part of the marker lies
 // outside the image.
-// `visible_rays`: of 32 image directions from the centre (bit k: angle 2 pi k / 32, x right,
-// y down), those in which the marker shows; the rest are left out.
+// `visible_rays`: of 32 image directions from the centre (bit visible_ray(angle)), those in
+// which the marker shows; the rest are left out.
 Appearance appearance_match(const ImageView& image, const Ellipse& outer, double angle, MarkerFamily family,
                         int bits, std::uint32_t word, std::uint32_t visible_rays = ~0u);
+
+// The bit of Detection::visible_rays that an image direction (radians, x right, y down) falls in.
+inline int visible_ray(double image_angle) {
+    return static_cast<int>(std::lround(image_angle * 32 / (2 * M_PI))) & 31;
+}
 
 }  // namespace whycomb

@@ -38,9 +38,10 @@ struct Detection {
     double rim_step = 0;           // the sticker's cut edge (appearance.h)
     std::int64_t outer_pixels = 0; // pixels of the dark ring segment (with the code teeth)
     std::int64_t inner_pixels = 0; // pixels of the bright centre segment
-    // Of 32 directions from the centre (bit k: image angle 2 pi k / 32, x right, y down), those
-    // in which the marker's rim was seen: all for a whole marker, fewer for one found with a
-    // worker covering part of it (detector_params.h, accept_partly_covered). Its appearance
+    // Of 32 directions from the centre (bit k: image angle 2 pi k / 32, x right, y down; see
+    // visible_ray() in appearance.h), those in which the marker's rim was seen: all for a whole
+    // marker, fewer for one found with a worker covering part of it (detector_params.h,
+    // accept_partly_covered). Its appearance
     // fields and edge_rms then cover only those directions, and area_ratio, circularity,
     // centre_offset and code_residual, which the cover would falsify, are NaN.
     std::uint32_t visible_rays = 0xffffffffu;
