@@ -125,6 +125,7 @@ enum {
     PROP_MAX_SPEED,
     PROP_MIN_APPEARANCE,
     PROP_MIN_RIM,
+    PROP_MIN_PRINT_SPAN,
     PROP_MAX_RADIUS,
     PROP_THRESHOLD_ATTEMPTS,
     PROP_OVERLAY,
@@ -235,6 +236,9 @@ void gst_whycomb_set_property(GObject* object, guint prop_id, const GValue* valu
             case PROP_MIN_RIM:
                 p.min_rim_step = g_value_get_double(value);
                 break;
+            case PROP_MIN_PRINT_SPAN:
+                p.min_print_span = g_value_get_double(value);
+                break;
             case PROP_MAX_RADIUS:
                 p.detector.max_radius = g_value_get_double(value);
                 break;
@@ -322,6 +326,9 @@ void gst_whycomb_get_property(GObject* object, guint prop_id, GValue* value, GPa
             break;
         case PROP_MIN_RIM:
             g_value_set_double(value, p.min_rim_step);
+            break;
+        case PROP_MIN_PRINT_SPAN:
+            g_value_set_double(value, p.min_print_span);
             break;
         case PROP_MAX_RADIUS:
             g_value_set_double(value, p.detector.max_radius);
@@ -755,6 +762,14 @@ void install_properties(GObjectClass* gobject_class) {
             "contrast, that a detection needs to start or move a track: comb cells that pass every "
             "other test have none. 0 for markers printed on a larger white sheet",
             0, 2, d.min_rim_step, kLive));
+    g_object_class_install_property(
+        gobject_class, PROP_MIN_PRINT_SPAN,
+        g_param_spec_double(
+            "min-print-span", "Minimum print span",
+            "Share of the grey range around a detection (1.5-4 radii) that its white-black "
+            "difference must span to start or move a track: a capped comb cell that reads like a "
+            "print spans a fraction of it. 0 turns the test off",
+            0, 1, d.min_print_span, kLive));
     g_object_class_install_property(
         gobject_class, PROP_MAX_RADIUS,
         g_param_spec_double(

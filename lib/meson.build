@@ -15,6 +15,7 @@ whycomb_sources = files(
   'src/conv_tracker.cpp',
   'src/edge_tracker.cpp',
   'src/comb_lattice.cpp',
+  'src/print_span.cpp',
   'src/tracker.cpp',
   'src/marker_generator.cpp',
 )

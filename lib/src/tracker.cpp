@@ -6,6 +6,7 @@
 #include "whycomb/conv_tracker.h"
 #include "whycomb/edge_tracker.h"
 #include "whycomb/position_buffer.h"
+#include "whycomb/print_span.h"
 #include "whycomb/necklace.h"
 
 #include <algorithm>
@@ -51,6 +52,7 @@ std::string validate(const TrackerParams& p) {
     if (p.rescan_interval < 0) return "rescan_interval must be >= 0";
     if (!(p.min_appearance >= -1 && p.min_appearance <= 1)) return "min_appearance must be -1..1";
     if (!(p.min_rim_step >= 0 && p.min_rim_step <= 2)) return "min_rim_step must be 0..2";
+    if (!(p.min_print_span >= 0 && p.min_print_span <= 1)) return "min_print_span must be 0..1";
     return {};
 }
 
@@ -255,12 +257,14 @@ struct Tracker::Impl {
 
     // Whether a detection may start or move a track on its own: it must look like the print
     // (appearance.h), not only pass the segment and code tests a look-alike may pass, show the
-    // sticker's rim, and not be a whole comb cell.
+    // sticker's rim, span most of the grey range around it (print_span.h), and not be a whole
+    // comb cell.
     bool acquirable(std::size_t k) const {
         Detection& d = dets[k];
         if (std::isnan(d.appearance) && frame_image) measure_appearance(d, *frame_image);
         if (!(d.appearance >= p.min_appearance)) return false;
         if (!(p.min_rim_step <= 0 || d.rim_step >= p.min_rim_step)) return false;
+        if (p.min_print_span > 0 && frame_image && print_span(*frame_image, d) < p.min_print_span) return false;
         return !comb_cell(k);
     }
 

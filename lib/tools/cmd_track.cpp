@@ -35,11 +35,13 @@ void usage(std::FILE* f) {
                  "  --min-appearance A    correlation with the ideal print to start or move a track (default %.2f)\n"
                  "  --min-rim S           sticker-to-thorax step to start or move a track (default %.2f;\n"
                  "                        0 for markers printed on a white sheet)\n"
+                 "  --min-print-span F    share of the grey range around it a print must span to start\n"
+                 "                        or move a track (default %.2f; 0 = off)\n"
                  "  --quiet               no progress bar\n\n"
                  "detector options:\n%s",
                  track_csv_header(), TrackerParams{}.search_window, TrackerParams{}.min_correlation,
                  TrackerParams{}.lost_after, TrackerParams{}.max_speed, TrackerParams{}.rescan_interval,
-                 TrackerParams{}.min_appearance, TrackerParams{}.min_rim_step,
+                 TrackerParams{}.min_appearance, TrackerParams{}.min_rim_step, TrackerParams{}.min_print_span,
                  detector_option_help().c_str());
 }
 

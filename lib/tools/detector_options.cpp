@@ -43,7 +43,7 @@ DetectorParams detector_params_from(const Args& a, const DetectorParams& base) {
 
 std::set<std::string> tracker_option_names() {
     auto names = detector_option_names();
-    for (const char* n : {"method", "target-id", "markers", "search-window", "min-correlation", "lost-after", "max-speed", "rescan-interval", "min-appearance", "min-rim"})
+    for (const char* n : {"method", "target-id", "markers", "search-window", "min-correlation", "lost-after", "max-speed", "rescan-interval", "min-appearance", "min-rim", "min-print-span"})
         names.insert(n);
     return names;
 }
@@ -63,6 +63,7 @@ TrackerParams tracker_params_from(const Args& args) {
     p.rescan_interval = static_cast<int>(args.integer("rescan-interval", p.rescan_interval));
     p.min_appearance = args.num("min-appearance", p.min_appearance);
     p.min_rim_step = args.num("min-rim", p.min_rim_step);
+    p.min_print_span = args.num("min-print-span", p.min_print_span);
     const std::string err = validate(p);
     if (!err.empty()) throw std::invalid_argument(err);
     return p;

@@ -489,7 +489,7 @@ TEST(Properties, TrackingPropertiesAreMutableWhilePlaying) {
     for (const char* name :
          {"method", "family", "bits", "target-id", "max-markers", "min-radius", "inner-range-min",
           "inner-range-max", "search-window", "lost-after", "min-correlation", "threshold-attempts",
-          "overlay", "overlay-trail", "post-messages"}) {
+          "min-appearance", "min-rim", "min-print-span", "overlay", "overlay-trail", "post-messages"}) {
         GParamSpec* ps = g_object_class_find_property(G_OBJECT_GET_CLASS(e), name);
         ASSERT_NE(ps, nullptr) << name;
         EXPECT_TRUE(ps->flags & GST_PARAM_MUTABLE_PLAYING) << name;

@@ -8,6 +8,7 @@
 
 #include "whycomb/circle_detector.h"
 #include "whycomb/detector_params.h"
+#include "whycomb/print_span.h"
 #include "whycomb/image_view.h"
 
 #include <cstdint>
@@ -73,9 +74,12 @@ struct TrackerParams {
     // min_rim_step: the step from the sticker's paper to the queen's darker thorax, in units of
     // the print's contrast; comb cells that pass every other test give none, however clearly
     // they read; 0 turns the rim test off (markers printed on a larger white sheet). Detections
-    // next to a held marker need neither.
+    // next to a held marker need neither. min_print_span: how much of the grey range around it
+    // (1.5-4 radii) its white-black difference must span (print_span.h); a capped cell that reads
+    // like a print spans a fraction of it; 0 turns the test off.
     double min_appearance = 0.8;
     double min_rim_step = 0.15;
+    double min_print_span = kMinPrintSpan;
 };
 // Empty when valid, else what is wrong.
 std::string validate(const TrackerParams& params);
