@@ -17,7 +17,7 @@ namespace whycomb {
 double print_span(const ImageView& image, const Detection& detection);
 
 // The default of TrackerParams::min_print_span: below it a detection does not start or move a track: over our hive sequences the queen's
-// detections spanned 0.66-1.3 of their surroundings, whole cells down to 0.29 (docs/method.md).
+// detections spanned at least 0.69 of their surroundings, a capped cell 0.29 (docs/method.md).
 constexpr double kMinPrintSpan = 0.45;
 
 }  // namespace whycomb
