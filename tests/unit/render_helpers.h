@@ -61,6 +61,25 @@ inline void draw_bee(Canvas& c, double x, double y, double length, double width,
         }
 }
 
+// A queen's mottled dark thorax, to lay her marker on (queen_marker_on()).
+inline Canvas thorax_texture(std::mt19937& rng) {
+    Canvas t(120, 120, 70);
+    add_noise(t, 40, rng);
+    gaussian_blur(t, 1.5);
+    return t;
+}
+
+// The 22-px marker at (x, y), turned by `angle`, on a disc of `thorax` 8 mm (64 px) across.
+inline void queen_marker_on(Canvas& c, const Canvas& thorax, double x, double y, double angle) {
+    for (int j = 0; j < thorax.height; ++j)
+        for (int k = 0; k < thorax.width; ++k)
+            if (std::hypot(k - 60.0, j - 60.0) < 32)
+                c.at(static_cast<int>(x) - 60 + k, static_cast<int>(y) - 60 + j) = thorax.at(k, j);
+    MarkerPose pose;
+    pose.x = x, pose.y = y, pose.radius = 11, pose.angle = angle;
+    draw_marker(c, pose, MarkerLook{}, 3);
+}
+
 inline double angle_error(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
 
 }  // namespace whycomb::test

@@ -56,20 +56,12 @@ TEST(CombLattice, TheQueensMarkerOnTheCombIsNoCell) {
     synth::CombParams params;
     params.seed = 52;
     const synth::Comb comb = synth::render_comb(900, 700, params);
-    Canvas thorax(120, 120, 70);
-    add_noise(thorax, 40, rng);
-    gaussian_blur(thorax, 1.5);
+    const Canvas thorax = test::thorax_texture(rng);
     std::uniform_real_distribution<double> ux(120, 780), uy(120, 580);
     for (int i = 0; i < 20; ++i) {
         Canvas c = comb.canvas;
         const double x = ux(rng), y = uy(rng);
-        for (int j = 0; j < thorax.height; ++j)
-            for (int k = 0; k < thorax.width; ++k)
-                if (std::hypot(k - 60.0, j - 60.0) < 32)  // a thorax of 8 mm across
-                    c.at(static_cast<int>(x) - 60 + k, static_cast<int>(y) - 60 + j) = thorax.at(k, j);
-        MarkerPose pose;
-        pose.x = x, pose.y = y, pose.radius = 11, pose.angle = 0.3 * i;
-        draw_marker(c, pose, MarkerLook{}, 3);
+        test::queen_marker_on(c, thorax, x, y, 0.3 * i);
         const Image8 img = photograph(c, rng);
         EXPECT_LT(own_size_lattice(img.view(), x, y, 11), kCombCellLattice) << "marker at (" << x << ", " << y << ")";
     }
