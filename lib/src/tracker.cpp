@@ -77,11 +77,13 @@ struct Slot {
     bool body_checked = false;
     int hidden_frames = 0;    // consecutive frames followed by the body alone
     int sliding_frames = 0;   // consecutive held frames whose surroundings slid on (kSlideRadii)
+    int dipped_frames = 0;    // consecutive held frames whose surroundings matched under kBodyScore
     double hide_x = 0, hide_y = 0;  // where the marker was when the body alone took over
     double hide_vx = 0, hide_vy = 0;  // and its velocity then, px per frame (trail.velocity())
     double hide_speed() const { return std::hypot(hide_vx, hide_vy); }
     double hide_speed_error = 0;      // its standard error (PositionBuffer::velocity_error())
     double body_along = 0;          // how far the body patch has moved that way since, px
+    double body_across = 0;         // and across it (she turned under the cover), px
     PositionBuffer trail;  // the last reported positions (the paper's position buffer)
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
 };
@@ -634,7 +636,9 @@ struct Tracker::Impl {
             s.trail.velocity(s.hide_vx, s.hide_vy);
             s.hide_speed_error = s.trail.velocity_error();
             s.body_along = 0;
+            s.body_across = 0;
             s.sliding_frames = 0;
+            s.dipped_frames = 0;
         }
         const double body_moved = std::hypot(body.x - s.hide_x, body.y - s.hide_y);
         // Resting unless the trail shows a walk beyond its own jitter (two standard errors).
@@ -645,6 +649,13 @@ struct Tracker::Impl {
             was_resting || body_moved + kPaceSlackPx >= kPaceFraction * s.hide_speed() * (s.hidden_frames + 1);
         const bool body_ok = body.valid && body.score >= kBodyScore && s.hidden_frames < kMaxHiddenFrames &&
                              body_moved <= kBodyReachRadii * r && body_keeps_pace;
+        const bool resting = was_resting && body_moved <= kRestRadii * r;
+        // Workers crowding over a resting queen change her surroundings fast: held there, the
+        // match dips under kBodyScore for a frame or two and recovers (0.70-0.75 on 2592x1944
+        // seed 20, where she was given up for 46 frames with her marker barely showing). A hold
+        // where she rests rides out such dips while the match stays above the faint bound.
+        const bool dip = resting && s.hidden_frames > 0 && s.hidden_frames < kMaxHiddenFrames && body.valid &&
+                         body.score < kBodyScore && body.score >= kFaintBodyScore && s.dipped_frames < kMaxDipFrames;
         if (body.valid && body.score < kCutScore) {
             set_lost(s);  // the kernel may hold some edge, but not in the scene it was in
             s.cut = true;
@@ -662,13 +673,15 @@ struct Tracker::Impl {
             kernel_ok = false;
         if (!kernel_ok) {
             // The patch was taken where she was last reported: this is its step since.
-            if (body.valid && s.hide_speed() > 0)
+            if (body.valid && s.hide_speed() > 0) {
                 s.body_along += ((body.x - px0) * s.hide_vx + (body.y - py0) * s.hide_vy) / s.hide_speed();
-            if (body_ok) {
+                s.body_across += ((body.y - py0) * s.hide_vx - (body.x - px0) * s.hide_vy) / s.hide_speed();
+            }
+            if (body_ok || dip) {
                 // No usable edge of the marker is left: follow the queen's body for a while. If she
                 // was resting and it stays where the marker vanished, that place is the better
                 // estimate (the patch jitters and drags with the bee crawling over her).
-                const bool resting = was_resting && body_moved <= kRestRadii * r;
+                s.dipped_frames = dip ? s.dipped_frames + 1 : 0;
                 // Held where she rested, her surroundings jitter by about half a pixel a frame under
                 // a crawling worker. When they slide on by more than a pixel frame after frame, she
                 // is walking off under the bee: the place she rested is a stale report, so she is
@@ -716,6 +729,11 @@ struct Tracker::Impl {
         const double n = s.hidden_frames + 1;
         if (s.hide_speed() * n > kCoastRadii * r) return false;
         if (s.body_along + kPaceSlackPx < kCoastPaceFraction * s.hide_speed() * n) return false;
+        // Nor once the patch has gone off her heading (by more than a pixel and a quarter of its
+        // way along it): she turns under the cover, and straight on she would soon be reported
+        // off her (occluded seed 37: 35 degrees in nine frames, 7.8-17 px off). Steering by the
+        // patch instead went wrong as often: a worker crawling across her pulls it sideways.
+        if (std::abs(s.body_across) > kPaceSlackPx + kCoastTurn * s.body_along) return false;
         ++s.hidden_frames;
         s.r.state = TrackState::Tracked;
         s.r.x = s.hide_x + s.hide_vx * n;
@@ -775,6 +793,7 @@ struct Tracker::Impl {
     // given up five times, 107 visible frames lost); 0.75 keeps her, at the price of holding a
     // queen who walks off under the worker a little longer (docs/evaluation.md).
     static constexpr double kBodyScore = 0.75;
+    static constexpr int kMaxDipFrames = 2;         // frames in a row a resting hold may dip under it
     static constexpr double kCutScore = 0.5;        // body match below which the scene changed
     static constexpr double kFaintBodyScore = 0.6;  // below it a faint edge or a carried-on queen
                                                     // no longer counts as hers
@@ -791,6 +810,7 @@ struct Tracker::Impl {
     static constexpr double kCoastRadii = 3.0;      // farthest she is carried along her heading
     static constexpr double kCoastConfidence = 0.3;
     static constexpr double kCoastPaceFraction = 2.0 / 3;  // share of her pace the patch must keep
+    static constexpr double kCoastTurn = 0.25;     // patch's way across her heading per px along it
 
     static constexpr double kReacquireMargin = 0.2;   // extra edge score to resume from lost ...
     static constexpr double kFaintReacquireMargin = 0.1;  // ... or this much amid the queen's body

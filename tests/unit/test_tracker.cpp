@@ -501,6 +501,29 @@ TEST(Tracker, ARestingQueenStaysTrackedWhileAWorkerSitsOnHerMarker) {
     EXPECT_EQ(back.state, TrackState::Detected);
 }
 
+// Workers hurrying over a resting queen held under the worker on her marker change her
+// surroundings from one frame to the next: the match of her body patch dips for a frame or
+// two, then recovers. She is held through such dips rather than given up.
+TEST(Tracker, ARestingQueenIsHeldWhileAWorkerHurriesAcrossHer) {
+    std::mt19937 rng(41);
+    const QueenScene scene(rng, 240, 200);
+    Tracker tracker;
+    const double x = 110, y = 100;
+    for (int i = 0; i < 6; ++i) tracker.process(scene.frame(rng, x, y, 0, 0, 0).view());
+    for (double offset : {30.0, 20.0, 12.0, 6.0}) tracker.process(scene.frame(rng, x, y, x + offset, y, 60).view());
+    for (int i = 0; i < 30; ++i) {
+        // A worker of 60 px crosses her abdomen in two frames, 60 px a frame: the match dips to
+        // about 0.68 in the second.
+        const bool passing = i == 10 || i == 11;
+        auto hurrying = [&](Canvas& c) {
+            if (passing) draw_bee(c, x - 30 + (i - 10) * 60, y + 15, 60, 27, 0.0);
+        };
+        const MarkerResult m = tracker.process(scene.frame(rng, x, y, x, y, 60, hurrying).view()).markers.at(0);
+        EXPECT_EQ(m.state, TrackState::Tracked) << "hidden frame " << i << (passing ? ", a worker hurrying across her" : "");
+        EXPECT_LT(std::hypot(m.x - x, m.y - y), 1.5) << "hidden frame " << i;
+    }
+}
+
 // A queen walks on under a large worker that stands still: once it covers the marker, the patch
 // around her is mostly the worker and stands still too. She does not stop dead, so the tracker
 // declares her lost rather than report the worker's place.
@@ -637,6 +660,35 @@ TEST(Tracker, AWalkingQueenIsCarriedOnWhileAWorkerWalkingWithHerHidesTheMarker) 
     // The kernel holds the marker's last faint edge up to 23 px on; the body alone would add 3 px.
     EXPECT_GE(carried, 20);
     EXPECT_GT(last_x - vanished_x, 4 * 11.0) << "the track ends well along her way";
+}
+
+// occluded seed 37: the queen walks 2.5 px a frame; in frames 81-88 a worker hides her whole
+// marker while she turns 35 degrees. Carried on along her old heading she was 7.8-17 px off in
+// frames 86-92. Her body patch turns with her: once it has gone off her heading she is lost
+// instead, and no report strays beyond the 7-px threshold.
+TEST(Tracker, AQueenWhoTurnsUnderAWorkerIsLostRatherThanCarriedStraightOn) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 37;
+    synth::HiveSequence hive(cfg);
+    Tracker fusion;
+    int hidden_reports = 0, hidden_lost = 0;
+    for (int f = 30; f <= 95; ++f) {
+        synth::FrameTruth truth;
+        const Image8 img = hive.render(f, &truth);
+        const FrameResult r = fusion.process(img.view());
+        if (f < 32) continue;  // found anew in the whole frame
+        ASSERT_EQ(r.markers.size(), 1u) << "frame " << f;
+        const MarkerResult& m = r.markers[0];
+        if (f < 80) {
+            EXPECT_NE(m.state, TrackState::Lost) << "frame " << f << ": she walks in view";
+            continue;
+        }
+        if (truth.visible == 0) (m.state == TrackState::Lost ? hidden_lost : hidden_reports)++;
+        if (m.state == TrackState::Lost) continue;
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f << ", " << truth.visible << " of the marker showing";
+    }
+    EXPECT_GE(hidden_reports, 2) << "carried on while the patch goes her way";
+    EXPECT_GE(hidden_lost, 3) << "the worker must hide her long enough for this test to mean anything";
 }
 
 // The same walk, but she stops a few frames after the worker covered her marker, and it stops
