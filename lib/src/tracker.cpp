@@ -647,15 +647,16 @@ struct Tracker::Impl {
         // stand still are a bee on top of her that does not move with her.
         const bool body_keeps_pace =
             was_resting || body_moved + kPaceSlackPx >= kPaceFraction * s.hide_speed() * (s.hidden_frames + 1);
-        const bool body_ok = body.valid && body.score >= kBodyScore && s.hidden_frames < kMaxHiddenFrames &&
-                             body_moved <= kBodyReachRadii * r && body_keeps_pace;
+        const bool body_holds = body.valid && s.hidden_frames < kMaxHiddenFrames &&
+                                body_moved <= kBodyReachRadii * r && body_keeps_pace;
+        const bool body_ok = body_holds && body.score >= kBodyScore;
         const bool resting = was_resting && body_moved <= kRestRadii * r;
         // Workers crowding over a resting queen change her surroundings fast: held there, the
         // match dips under kBodyScore for a frame or two and recovers (0.70-0.75 on 2592x1944
         // seed 20, where she was given up for 46 frames with her marker barely showing). A hold
         // where she rests rides out such dips while the match stays above the faint bound.
-        const bool dip = resting && s.hidden_frames > 0 && s.hidden_frames < kMaxHiddenFrames && body.valid &&
-                         body.score < kBodyScore && body.score >= kFaintBodyScore && s.dipped_frames < kMaxDipFrames;
+        const bool dip = body_holds && !body_ok && resting && s.hidden_frames > 0 &&
+                         body.score >= kFaintBodyScore && s.dipped_frames < kMaxDipFrames;
         if (body.valid && body.score < kCutScore) {
             set_lost(s);  // the kernel may hold some edge, but not in the scene it was in
             s.cut = true;
