@@ -35,6 +35,7 @@ void BodyTracker::capture_impl(const ImageViewT<Pixel>& img, int cx, int cy) {
         values_[k] = static_cast<float>(weights_[k] * t);  // stored as w * (t - mean_w)
     }
     weight_sum_ = wsum;
+    mean_ = mean;
     norm_ = std::sqrt(sq);
     if (!(norm_ > 0)) values_.clear();  // a flat patch cannot be followed
 }
@@ -106,6 +107,26 @@ ConvMatch BodyTracker::match(const ImageView& image, double px, double py, int s
     const int x0 = static_cast<int>(std::lround(px - frac_x_)), y0 = static_cast<int>(std::lround(py - frac_y_));
     if (image.format == PixelFormat::Gray8) return match_impl(image.as8(), x0, y0, shift);
     return match_impl(image.as16(), x0, y0, shift);
+}
+
+template <class Pixel>
+double BodyTracker::brightness_impl(const ImageViewT<Pixel>& img, int cx, int cy) const {
+    if (cx - half_ < 0 || cy - half_ < 0 || cx + half_ >= img.width || cy + half_ >= img.height) return NAN;
+    const int n = 2 * (half_ / step_) + 1;
+    double sum = 0;
+    std::size_t k = 0;
+    for (int j = 0; j < n; ++j) {
+        const Pixel* row = img.row(cy - half_ + j * step_) + (cx - half_);
+        for (int i = 0; i < n; ++i, ++k) sum += double(weights_[k]) * row[i * step_];
+    }
+    return sum / weight_sum_;
+}
+
+double BodyTracker::brightness_at(const ImageView& image, double x, double y) const {
+    if (values_.empty() || image.empty()) return NAN;
+    const int cx = static_cast<int>(std::lround(x - frac_x_)), cy = static_cast<int>(std::lround(y - frac_y_));
+    if (image.format == PixelFormat::Gray8) return brightness_impl(image.as8(), cx, cy);
+    return brightness_impl(image.as16(), cx, cy);
 }
 
 }  // namespace whycomb

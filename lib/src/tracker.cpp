@@ -654,9 +654,12 @@ struct Tracker::Impl {
         // Workers crowding over a resting queen change her surroundings fast: held there, the
         // match dips under kBodyScore for a frame or two and recovers (0.70-0.75 on 2592x1944
         // seed 20, where she was given up for 46 frames with her marker barely showing). A hold
-        // where she rests rides out such dips while the match stays above the faint bound.
+        // where she rests rides out such dips while the match stays above the faint bound, and
+        // while the patch keeps its brightness: bees shuffling over her leave it where it was,
+        // a cut to a shot without her does not (her dark body and court gone, the comb shows).
         const bool dip = body_holds && !body_ok && resting && s.hidden_frames > 0 &&
-                         body.score >= kFaintBodyScore && s.dipped_frames < kMaxDipFrames;
+                         body.score >= kFaintBodyScore && s.dipped_frames < kMaxDipFrames &&
+                         same_brightness(s, img, body);
         if (body.valid && body.score < kCutScore) {
             set_lost(s);  // the kernel may hold some edge, but not in the scene it was in
             s.cut = true;
@@ -715,6 +718,17 @@ struct Tracker::Impl {
         update_velocity(s, had_position, px0, py0);
         capture_body(s, img);
     }
+
+    // Whether the body patch, matched at `body`, is as bright as when it was taken in the last
+    // frame, within kDipBrightness of its spread of grey levels (BodyTracker::brightness()).
+    // Where a resting queen's match dipped on our sequences, the weighted mean moved by at most
+    // 0.13 of it from one frame to the next; where a cut took her and her court away (falsepos
+    // seed 29, 3-bit marker), it rose by 0.36.
+    bool same_brightness(const Slot& s, const ImageView& img, const ConvMatch& body) const {
+        const double change = s.body.brightness_at(img, body.x, body.y) - s.body.brightness();
+        return std::abs(change) <= kDipBrightness * s.body.spread();
+    }
+    static constexpr double kDipBrightness = 0.2;
 
     // A walking queen whose marker is wholly hidden walks on: carry her along the velocity she had
     // when it vanished (the position buffer's mean), while her body patch keeps moving that way at

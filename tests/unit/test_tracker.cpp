@@ -524,6 +524,41 @@ TEST(Tracker, ARestingQueenIsHeldWhileAWorkerHurriesAcrossHer) {
     }
 }
 
+// `falsepos` seed 29 with a 3-bit marker: the queen rests with her marker hidden from frame 88
+// on and is held there; in frame 120 the view is cut to a shot without her. Her surroundings'
+// match dips to 0.61 at the cut, as it does under shuffling workers, but the patch brightens as
+// her dark body and court leave it: the hold ends there instead of running on into the shot
+// without her (it ran 54 frames before the brightness test).
+TEST(Tracker, AHiddenQueenIsNotHeldIntoAShotWithoutHer) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::FalsePos);
+    cfg.seed = 29;
+    cfg.bits = 3;
+    cfg.id = 2;
+    synth::HiveSequence hive(cfg);
+    TrackerParams p;
+    p.detector.bits = 3;
+    p.target_id = 2;
+    Tracker fusion(p);
+    int held = 0, false_reports = 0;
+    for (int f = 78; f <= 126; ++f) {
+        synth::FrameTruth truth;
+        const Image8 img = hive.render(f, &truth);
+        const FrameResult r = fusion.process(img.view());
+        if (f < 80) continue;  // found anew in the whole frame
+        ASSERT_EQ(r.markers.size(), 1u) << "frame " << f;
+        const MarkerResult& m = r.markers[0];
+        if (!truth.marker_present) {
+            if (m.state != TrackState::Lost) ++false_reports;
+            continue;
+        }
+        if (truth.visible == 0 && m.state != TrackState::Lost) ++held;
+        if (m.state == TrackState::Lost) continue;
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f;
+    }
+    EXPECT_GE(held, 20) << "the resting queen must be held under the workers for this test to mean anything";
+    EXPECT_EQ(false_reports, 0) << "held on into the shot without her";
+}
+
 // A queen walks on under a large worker that stands still: once it covers the marker, the patch
 // around her is mostly the worker and stands still too. She does not stop dead, so the tracker
 // declares her lost rather than report the worker's place.

@@ -18,6 +18,7 @@
 #include "whycomb/conv_tracker.h"
 #include "whycomb/image_view.h"
 
+#include <cmath>
 #include <vector>
 
 namespace whycomb {
@@ -33,11 +34,22 @@ public:
     // Best position of the patch's centre within `shift` px of (px, py); score = ZNCC.
     ConvMatch match(const ImageView& image, double px, double py, int shift) const;
 
+    // The patch's weighted mean grey level and its weighted standard deviation when captured,
+    // and the weighted mean of the image under it centred at (x, y) (NaN off the image). The
+    // score ignores brightness, so that fog drops out; these tell a scene that changed
+    // wholesale in a frame (the queen and her court gone, the comb brighter) from bees
+    // shuffling over her, which leaves the mean where it was.
+    double brightness() const { return mean_; }
+    double spread() const { return weight_sum_ > 0 ? norm_ / std::sqrt(weight_sum_) : 0.0; }
+    double brightness_at(const ImageView& image, double x, double y) const;
+
 private:
     template <class Pixel>
     void capture_impl(const ImageViewT<Pixel>& img, int cx, int cy);
     template <class Pixel>
     ConvMatch match_impl(const ImageViewT<Pixel>& img, int x0, int y0, int shift) const;
+    template <class Pixel>
+    double brightness_impl(const ImageViewT<Pixel>& img, int cx, int cy) const;
 
     // The tracked position's offset from the whole pixel the patch is centred on.
     double frac_x_ = 0, frac_y_ = 0;
@@ -45,6 +57,7 @@ private:
     std::vector<float> values_;   // weight times (patch less its weighted mean), row by row
     std::vector<float> weights_;  // Gaussian weights of the samples
     double weight_sum_ = 0;
+    double mean_ = 0;             // weighted mean grey level of the patch
     double norm_ = 0;             // sqrt(sum of w (t - mean)^2)
 };
 
