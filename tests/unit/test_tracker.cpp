@@ -524,6 +524,27 @@ TEST(Tracker, ARestingQueenIsHeldWhileAWorkerHurriesAcrossHer) {
     }
 }
 
+namespace {
+
+// Frames first..last of a rendered hive sequence through `tracker`; from frame `checked_from`
+// on, when the tracker has found the queen anew in the whole frame, `check(frame, truth,
+// marker)` for each. (The bees are simulated from the sequence's start; only frames from
+// `first` on are rendered.)
+void replay_hive(const synth::HiveConfig& cfg, Tracker& tracker, int first, int checked_from, int last,
+                 const std::function<void(int, const synth::FrameTruth&, const MarkerResult&)>& check) {
+    synth::HiveSequence hive(cfg);
+    for (int f = first; f <= last; ++f) {
+        synth::FrameTruth truth;
+        const Image8 img = hive.render(f, &truth);
+        const FrameResult r = tracker.process(img.view());
+        if (f < checked_from) continue;
+        ASSERT_EQ(r.markers.size(), 1u) << "frame " << f;
+        check(f, truth, r.markers[0]);
+    }
+}
+
+}  // namespace
+
 // `falsepos` seed 29 with a 3-bit marker: the queen rests with her marker hidden from frame 88
 // on and is held there; in frame 120 the view is cut to a shot without her. Her surroundings'
 // match dips to 0.61 at the cut, as it does under shuffling workers, but the patch brightens as
@@ -534,27 +555,20 @@ TEST(Tracker, AHiddenQueenIsNotHeldIntoAShotWithoutHer) {
     cfg.seed = 29;
     cfg.bits = 3;
     cfg.id = 2;
-    synth::HiveSequence hive(cfg);
     TrackerParams p;
     p.detector.bits = 3;
     p.target_id = 2;
     Tracker fusion(p);
     int held = 0, false_reports = 0;
-    for (int f = 78; f <= 126; ++f) {
-        synth::FrameTruth truth;
-        const Image8 img = hive.render(f, &truth);
-        const FrameResult r = fusion.process(img.view());
-        if (f < 80) continue;  // found anew in the whole frame
-        ASSERT_EQ(r.markers.size(), 1u) << "frame " << f;
-        const MarkerResult& m = r.markers[0];
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 78, 80, 126, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
         if (!truth.marker_present) {
             if (m.state != TrackState::Lost) ++false_reports;
-            continue;
+            return;
         }
         if (truth.visible == 0 && m.state != TrackState::Lost) ++held;
-        if (m.state == TrackState::Lost) continue;
+        if (m.state == TrackState::Lost) return;
         EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f;
-    }
+    }));
     EXPECT_GE(held, 20) << "the resting queen must be held under the workers for this test to mean anything";
     EXPECT_EQ(false_reports, 0) << "held on into the shot without her";
 }
@@ -704,24 +718,17 @@ TEST(Tracker, AWalkingQueenIsCarriedOnWhileAWorkerWalkingWithHerHidesTheMarker) 
 TEST(Tracker, AQueenWhoTurnsUnderAWorkerIsLostRatherThanCarriedStraightOn) {
     synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
     cfg.seed = 37;
-    synth::HiveSequence hive(cfg);
     Tracker fusion;
     int hidden_reports = 0, hidden_lost = 0;
-    for (int f = 30; f <= 95; ++f) {
-        synth::FrameTruth truth;
-        const Image8 img = hive.render(f, &truth);
-        const FrameResult r = fusion.process(img.view());
-        if (f < 32) continue;  // found anew in the whole frame
-        ASSERT_EQ(r.markers.size(), 1u) << "frame " << f;
-        const MarkerResult& m = r.markers[0];
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 30, 32, 95, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
         if (f < 80) {
             EXPECT_NE(m.state, TrackState::Lost) << "frame " << f << ": she walks in view";
-            continue;
+            return;
         }
         if (truth.visible == 0) (m.state == TrackState::Lost ? hidden_lost : hidden_reports)++;
-        if (m.state == TrackState::Lost) continue;
+        if (m.state == TrackState::Lost) return;
         EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f << ", " << truth.visible << " of the marker showing";
-    }
+    }));
     EXPECT_GE(hidden_reports, 2) << "carried on while the patch goes her way";
     EXPECT_GE(hidden_lost, 3) << "the worker must hide her long enough for this test to mean anything";
 }
