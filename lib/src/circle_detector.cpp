@@ -13,15 +13,68 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace whycomb {
 namespace {
 
-// Label word: pass number in the high 14 bits, segment colour in the low 2 bits. A pixel whose
-// pass number is not the current one is unclassified, so starting a pass clears nothing.
-constexpr std::uint16_t kDark = 1, kBright = 2;
+// Label byte: pass number in the high 6 bits, segment colour in the low 2 bits. A pixel whose
+// pass number is not the current one is unclassified, so starting a pass clears nothing. One
+// byte, not two: half the memory every pass reads and writes, for a full clear every 63 passes.
+using Label = std::uint8_t;
+constexpr Label kDark = 1, kBright = 2;
 constexpr int kEpochShift = 2;
-constexpr std::uint16_t kMaxEpoch = (1u << (16 - kEpochShift)) - 1;
+constexpr Label kMaxEpoch = (1u << (8 - kEpochShift)) - 1;
+
+// Pixels tested at once before the pixel-by-pixel walk: most of a frame is bright, or in a
+// segment this pass filled already, and one branch-free test over a block skips it.
+constexpr int kBlock = 16;
+
+// A block's test: bit k set when its pixel k is unlabelled in the pass (`free_bits`), and when it
+// is also of the colour looked for (`hits`).
+struct BlockTest {
+    unsigned free_bits, hits;
+};
+
+// Portable: __builtin_popcount is a library call without -mpopcnt.
+inline int popcount16(unsigned v) {
+    v = v - ((v >> 1) & 0x5555u);
+    v = (v & 0x3333u) + ((v >> 2) & 0x3333u);
+    v = (v + (v >> 4)) & 0x0F0Fu;
+    return static_cast<int>((v + (v >> 8)) & 0x1Fu);
+}
+
+template <bool Dark, class Pixel>
+BlockTest test_block(const Pixel* row, const Label* lrow, int thr, Label ep) {
+#if defined(__SSE2__)
+    if constexpr (std::is_same_v<Pixel, std::uint8_t>) {
+        // row < thr <=> row saturating-minus (thr - 1) == 0, for thr in 1..256.
+        const __m128i px = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row));
+        const __m128i lb = _mm_loadu_si128(reinterpret_cast<const __m128i*>(lrow));
+        const __m128i zero = _mm_setzero_si128();
+        const int t1 = std::clamp(thr - 1, 0, 255);
+        const __m128i dark = _mm_cmpeq_epi8(_mm_subs_epu8(px, _mm_set1_epi8(static_cast<char>(t1))), zero);
+        const __m128i taken = _mm_cmpeq_epi8(_mm_and_si128(lb, _mm_set1_epi8(static_cast<char>(0xFC))),
+                                             _mm_set1_epi8(static_cast<char>(ep << kEpochShift)));
+        const unsigned taken_bits = static_cast<unsigned>(_mm_movemask_epi8(taken));
+        const unsigned dark_bits = thr <= 0 ? 0u : static_cast<unsigned>(_mm_movemask_epi8(dark));
+        const unsigned free_bits = ~taken_bits & 0xFFFFu;
+        return {free_bits, free_bits & (Dark ? dark_bits : ~dark_bits)};
+    }
+#endif
+    unsigned free_bits = 0, hits = 0;
+    for (int k = 0; k < kBlock; ++k) {
+        const bool free = (lrow[k] >> kEpochShift) != ep;
+        const bool colour = Dark ? int(row[k]) < thr : int(row[k]) >= thr;
+        free_bits |= unsigned(free) << k;
+        hits |= unsigned(free && colour) << k;
+    }
+    return {free_bits, hits};
+}
 
 struct Box {
     int x0, y0, x1, y1;  // inclusive
@@ -47,9 +100,9 @@ struct CircleDetector::Impl {
     CodeReader reader{2, 1};
     DetectorStats stats;
 
-    std::vector<std::uint16_t> labels;
+    std::vector<Label> labels;
     int W = 0, H = 0;
-    std::uint16_t epoch = 0;
+    Label epoch = 0;
     std::vector<Run> runs;
     std::vector<Run> stack;
     std::vector<Detection> found;
@@ -86,7 +139,7 @@ struct CircleDetector::Impl {
     }
 
     void begin_pass() {
-        if (epoch == kMaxEpoch) {  // wrap: the only full clear, once per 16383 passes
+        if (epoch == kMaxEpoch) {  // wrap: the only full clear, once per 63 passes
             std::fill(labels.begin(), labels.end(), 0);
             epoch = 0;
         }
@@ -125,26 +178,50 @@ struct CircleDetector::Impl {
         s.min_x = s.max_x = sx;
         s.min_y = s.max_y = sy;
         s.run_begin = s.run_end = runs.size();
-        const std::uint16_t stamp = static_cast<std::uint16_t>((epoch << kEpochShift) | (dark ? kDark : kBright));
+        const Label stamp = static_cast<Label>((epoch << kEpochShift) | (dark ? kDark : kBright));
+        const Label ep = epoch;
         const int t = thr;
-        auto fillable = [&](const Pixel* row, const std::uint16_t* lrow, int x) {
-            if ((lrow[x] >> kEpochShift) == epoch) return false;
-            ++stats.pixels_classified;
+        std::int64_t classified = 0;  // kept in a register, added to the stats at the end
+        auto fillable = [&](const Pixel* row, const Label* lrow, int x) {
+            if ((lrow[x] >> kEpochShift) == ep) return false;
+            ++classified;
             return dark ? int(row[x]) < t : int(row[x]) >= t;
         };
         // Fills the run through (x, y), known fillable; returns false to abort.
         auto take_run = [&](int x, int y) {
             const Pixel* row = img.row(y);
-            std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(y) * W;
+            Label* lrow = labels.data() + static_cast<std::size_t>(y) * W;
+            // Whole blocks first, then pixel by pixel to the run's end.
+            auto all_fillable = [&](int x0) {
+                const BlockTest b = dark ? test_block<true>(row + x0, lrow + x0, t, ep)
+                                         : test_block<false>(row + x0, lrow + x0, t, ep);
+                return b.hits == (1u << kBlock) - 1;
+            };
             int l = x, r = x;
-            while (l > 0 && fillable(row, lrow, l - 1)) --l;
-            while (r < W - 1 && fillable(row, lrow, r + 1)) ++r;
-            double vs = 0;
-            for (int i = l; i <= r; ++i) {
-                lrow[i] = stamp;
-                vs += row[i];
+            for (;;) {
+                if (l > kBlock && all_fillable(l - kBlock)) {
+                    classified += kBlock;
+                    l -= kBlock;
+                } else if (l > 0 && fillable(row, lrow, l - 1)) {
+                    --l;
+                } else {
+                    break;
+                }
             }
-            f.value_sum += vs;
+            for (;;) {
+                if (r + kBlock < W && all_fillable(r + 1)) {
+                    classified += kBlock;
+                    r += kBlock;
+                } else if (r < W - 1 && fillable(row, lrow, r + 1)) {
+                    ++r;
+                } else {
+                    break;
+                }
+            }
+            std::fill(lrow + l, lrow + r + 1, stamp);
+            std::uint64_t vs = 0;  // an integer sum vectorises; it is exact, as the double one was
+            for (int i = l; i <= r; ++i) vs += row[i];
+            f.value_sum += static_cast<double>(vs);
             const Run run{y, l, r};
             s.m.add_run(run);
             stats.pixels_filled += r - l + 1;
@@ -164,8 +241,9 @@ struct CircleDetector::Impl {
         stack.clear();
         {
             const Pixel* row = img.row(sy);
-            const std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(sy) * W;
+            const Label* lrow = labels.data() + static_cast<std::size_t>(sy) * W;
             if (!fillable(row, lrow, sx)) {
+                stats.pixels_classified += classified;
                 s.m = Moments{};
                 return f;
             }
@@ -177,8 +255,17 @@ struct CircleDetector::Impl {
             for (int ny = cur.y - 1; ny <= cur.y + 1 && ok; ny += 2) {
                 if (ny < 0 || ny >= H) continue;
                 const Pixel* row = img.row(ny);
-                const std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(ny) * W;
+                const Label* lrow = labels.data() + static_cast<std::size_t>(ny) * W;
                 for (int x = cur.x0; x <= cur.x1 && ok; ++x) {
+                    // Most of a neighbouring row is taken already or of the other colour.
+                    while (x + kBlock - 1 <= cur.x1) {
+                        const BlockTest b = dark ? test_block<true>(row + x, lrow + x, t, ep)
+                                                 : test_block<false>(row + x, lrow + x, t, ep);
+                        if (b.hits) break;
+                        classified += popcount16(b.free_bits);
+                        x += kBlock;
+                    }
+                    if (x > cur.x1) break;
                     if (!fillable(row, lrow, x)) continue;
                     ok = take_run(x, ny);
                     x = stack.empty() ? x : std::max(x, stack.back().x1 + 1);
@@ -186,6 +273,7 @@ struct CircleDetector::Impl {
             }
         }
         if (keep_runs) s.run_end = runs.size();
+        stats.pixels_classified += classified;
         return f;
     }
 
@@ -247,8 +335,8 @@ struct CircleDetector::Impl {
     // (a large dark region of the comb around a marker can seed its centre there).
     void give_back(std::size_t mark) {
         for (std::size_t k = mark; k < runs.size(); ++k) {
-            std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(runs[k].y) * W;
-            std::fill(lrow + runs[k].x0, lrow + runs[k].x1 + 1, std::uint16_t{0});
+            Label* lrow = labels.data() + static_cast<std::size_t>(runs[k].y) * W;
+            std::fill(lrow + runs[k].x0, lrow + runs[k].x1 + 1, Label{0});
         }
         runs.resize(mark);
     }
@@ -323,7 +411,7 @@ struct CircleDetector::Impl {
         const double max_core = o.m.n / expected_ratio * 2 + 16;
         if (o.m.n < expected_ratio * min_core) return false;  // too small to hold a ring
         const Box inside{o.min_x + 1, o.min_y + 1, o.max_x - 1, o.max_y - 1};
-        const std::uint16_t dark_stamp = static_cast<std::uint16_t>((epoch << kEpochShift) | kDark);
+        const Label dark_stamp = static_cast<Label>((epoch << kEpochShift) | kDark);
         const std::size_t mark = runs.size();
         // A hole's pixels on each row begin right after a run of the ring. Hole fills keep their
         // labels until the end, so no pixel is filled twice.
@@ -333,7 +421,7 @@ struct CircleDetector::Impl {
             // A centre is at least three pixels wide on some row; narrower gaps are noise.
             if (y < inside.y0 || y > inside.y1 || x + 2 > inside.x1) continue;
             const Pixel* row = img.row(y);
-            const std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(y) * W;
+            const Label* lrow = labels.data() + static_cast<std::size_t>(y) * W;
             if ((lrow[x] >> kEpochShift) == epoch) continue;
             stats.pixels_classified += 3;
             if (int(row[x]) < thr || int(row[x + 1]) < thr || int(row[x + 2]) < thr) continue;
@@ -396,6 +484,21 @@ struct CircleDetector::Impl {
     // The ring of the centre `hole`: the dark pixels inside the outer edge, which is found on
     // rays from the centre where they leave the ring into the paper; rays that run on into the
     // dark neighbour find no edge, and the ellipse through the others bounds the ring.
+    static constexpr int kRays = 32;
+
+    // The rays' directions, computed once (every hole of every pass casts them).
+    static const std::array<std::array<double, 2>, kRays>& ray_dirs() {
+        static const auto dirs = [] {
+            std::array<std::array<double, 2>, kRays> d{};
+            for (int k = 0; k < kRays; ++k) {
+                const double t = 2 * M_PI * k / kRays;
+                d[k] = {std::cos(t), std::sin(t)};
+            }
+            return d;
+        }();
+        return dirs;
+    }
+
     template <class Pixel>
     bool try_hole(const ImageViewT<Pixel>& img, const ImageView& any, const Fill<Pixel>& hole, int thr,
                   Detection& out) {
@@ -413,7 +516,6 @@ struct CircleDetector::Impl {
         }
         stats.pixels_classified += 8;
         if (dark < 4) return false;
-        constexpr int kRays = 32;
         edge_points.clear();
         const double step = 0.25;
         std::int64_t samples = 0;
@@ -422,7 +524,7 @@ struct CircleDetector::Impl {
             // no ring around it (a comb cell between thin walls) is given up.
             const int k = ((i & 1) << 4) | ((i & 2) << 2) | (i & 4) | ((i & 8) >> 2) | ((i & 16) >> 4);
             if (i == 8 && edge_points.size() < 3) break;
-            const double t = 2 * M_PI * k / kRays, dx = std::cos(t), dy = std::sin(t);
+            const double dx = ray_dirs()[k][0], dy = ray_dirs()[k][1];
             double prev = -1, dark_from = -1;
             for (double f = 0.5 * r0; f <= 1.8 * r0; f += step) {
                 double v;
@@ -751,7 +853,7 @@ struct CircleDetector::Impl {
             const int xs = static_cast<int>(std::lround(hx));
             if (y >= box.y0 && y <= box.y1) {
                 const Pixel* row = img.row(y);
-                const std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(y) * W;
+                const Label* lrow = labels.data() + static_cast<std::size_t>(y) * W;
                 const int xe = std::min(box.x1, xs + static_cast<int>(walk_len));
                 for (int x = std::max(xs, box.x0); x <= xe; ++x) {
                     ++stats.pixels_classified;
@@ -766,8 +868,15 @@ struct CircleDetector::Impl {
         }
         for (int y = box.y0; y <= box.y1; y += step) {
             const Pixel* row = img.row(y);
-            const std::uint16_t* lrow = labels.data() + static_cast<std::size_t>(y) * W;
+            const Label* lrow = labels.data() + static_cast<std::size_t>(y) * W;
             for (int x = box.x0; x <= box.x1; x += step) {
+                if (step == 1) {
+                    const int x0 = x;
+                    while (x + kBlock - 1 <= box.x1 && !test_block<true>(row + x, lrow + x, thr, epoch).hits)
+                        x += kBlock;
+                    stats.pixels_classified += x - x0;
+                    if (x > box.x1) break;
+                }
                 ++stats.pixels_classified;
                 if (int(row[x]) >= thr || (lrow[x] >> kEpochShift) == epoch) continue;
                 if (try_seed(img, any, x, y, thr, box, det)) {
