@@ -1,5 +1,6 @@
 gtest_dep = dependency('gtest', main : true)
 subdir('unit')
+subdir('alloc')
 subdir('cli')
 if gst_dep.found()
   subdir('gst')

@@ -9,6 +9,10 @@ template <class Pixel>
 void BodyTracker::capture_impl(const ImageViewT<Pixel>& img, int cx, int cy) {
     const int n = 2 * (half_ / step_) + 1;
     const std::size_t count = static_cast<std::size_t>(n) * n;
+    if (values_.capacity() < count) {  // as in EdgeRingTracker::match(): no allocation per frame
+        values_.reserve(std::max(count, 2 * values_.capacity()));
+        weights_.reserve(values_.capacity());
+    }
     values_.resize(count);
     weights_.resize(count);
     // Gaussian weights: the queen and the bees on her count most, the static comb at the

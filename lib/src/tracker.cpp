@@ -214,6 +214,7 @@ struct Tracker::Impl {
             at.x = d.x;
             at.y = d.y;
             s.edge.init(at, img);
+            s.edge.reserve(std::max(kFarWindowRadii, p.search_window) * std::max(at.a, 2.0));
         }
         s.hidden_frames = 0;
         s.cut = false;

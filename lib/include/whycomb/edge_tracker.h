@@ -27,6 +27,10 @@ public:
     bool initialised() const { return !dx_.empty() && reference_ > 0; }
     const Ellipse& shape() const { return shape_; }
 
+    // Makes room for matches in windows up to half-size `half_window`, so that following the
+    // marker allocates nothing per frame (call after init()).
+    void reserve(double half_window);
+
     // Best ring position within the square window of half-size `half_window` around (px, py);
     // score = fraction of the reference edge strength found there (about 0..1).
     ConvMatch match(const ImageView& image, double px, double py, double half_window) const;
