@@ -48,6 +48,9 @@ inline int popcount16(unsigned v) {
     return static_cast<int>((v + (v >> 8)) & 0x1Fu);
 }
 
+inline int lowest_bit(unsigned v) { return __builtin_ctz(v); }            // v != 0
+inline int highest_bit(unsigned v) { return 31 - __builtin_clz(v); }     // v != 0
+
 template <bool Dark, class Pixel>
 BlockTest test_block(const Pixel* row, const Label* lrow, int thr, Label ep) {
 #if defined(__SSE2__)
@@ -191,32 +194,53 @@ struct CircleDetector::Impl {
         auto take_run = [&](int x, int y) {
             const Pixel* row = img.row(y);
             Label* lrow = labels.data() + static_cast<std::size_t>(y) * W;
-            // Whole blocks first, then pixel by pixel to the run's end.
-            auto all_fillable = [&](int x0) {
-                const BlockTest b = dark ? test_block<true>(row + x0, lrow + x0, t, ep)
-                                         : test_block<false>(row + x0, lrow + x0, t, ep);
-                return b.hits == (1u << kBlock) - 1;
+            // A block at a time: the first pixel that is not fillable ends the run (counted
+            // when unlabelled, as the pixel-by-pixel test counts it); near the row's ends, one
+            // pixel at a time.
+            auto test = [&](int x0) {
+                return dark ? test_block<true>(row + x0, lrow + x0, t, ep) : test_block<false>(row + x0, lrow + x0, t, ep);
             };
+            constexpr unsigned kAll = (1u << kBlock) - 1;
             int l = x, r = x;
             for (;;) {
-                if (l > kBlock && all_fillable(l - kBlock)) {
-                    classified += kBlock;
-                    l -= kBlock;
-                } else if (l > 0 && fillable(row, lrow, l - 1)) {
-                    --l;
-                } else {
+                if (l >= kBlock) {
+                    const BlockTest b = test(l - kBlock);  // pixels l-16 .. l-1
+                    const unsigned stop = ~b.hits & kAll;
+                    if (!stop) {
+                        classified += kBlock;
+                        l -= kBlock;
+                        continue;
+                    }
+                    const int k = highest_bit(stop);  // l-16+k is the nearest pixel that is not
+                    classified += (kBlock - 1 - k) + ((b.free_bits >> k) & 1u);
+                    l -= kBlock - 1 - k;
                     break;
                 }
+                if (l > 0 && fillable(row, lrow, l - 1)) {
+                    --l;
+                    continue;
+                }
+                break;
             }
             for (;;) {
-                if (r + kBlock < W && all_fillable(r + 1)) {
-                    classified += kBlock;
-                    r += kBlock;
-                } else if (r < W - 1 && fillable(row, lrow, r + 1)) {
-                    ++r;
-                } else {
+                if (r + kBlock < W) {
+                    const BlockTest b = test(r + 1);  // pixels r+1 .. r+16
+                    const unsigned stop = ~b.hits & kAll;
+                    if (!stop) {
+                        classified += kBlock;
+                        r += kBlock;
+                        continue;
+                    }
+                    const int k = lowest_bit(stop);  // r+1+k is the nearest pixel that is not
+                    classified += k + ((b.free_bits >> k) & 1u);
+                    r += k;
                     break;
                 }
+                if (r < W - 1 && fillable(row, lrow, r + 1)) {
+                    ++r;
+                    continue;
+                }
+                break;
             }
             std::fill(lrow + l, lrow + r + 1, stamp);
             std::uint64_t vs = 0;  // an integer sum vectorises; it is exact, as the double one was
@@ -257,16 +281,33 @@ struct CircleDetector::Impl {
                 const Pixel* row = img.row(ny);
                 const Label* lrow = labels.data() + static_cast<std::size_t>(ny) * W;
                 for (int x = cur.x0; x <= cur.x1 && ok; ++x) {
-                    // Most of a neighbouring row is taken already or of the other colour.
-                    while (x + kBlock - 1 <= cur.x1) {
+                    // Most of a neighbouring row is taken already or of the other colour: jump to
+                    // the next fillable pixel a block at a time (the unlabelled ones passed over
+                    // are counted as compared).
+                    bool seen = false;
+                    while (x + kBlock <= W) {
+                        const int left = cur.x1 - x + 1;  // pixels of the range from x on
+                        const unsigned in_range = left >= kBlock ? (1u << kBlock) - 1 : (1u << left) - 1;
                         const BlockTest b = dark ? test_block<true>(row + x, lrow + x, t, ep)
                                                  : test_block<false>(row + x, lrow + x, t, ep);
-                        if (b.hits) break;
-                        classified += popcount16(b.free_bits);
-                        x += kBlock;
+                        const unsigned hits = b.hits & in_range;
+                        if (hits) {
+                            const int k = lowest_bit(hits);
+                            classified += popcount16(b.free_bits & ((1u << k) - 1));
+                            x += k;
+                            seen = true;
+                            break;
+                        }
+                        classified += popcount16(b.free_bits & in_range);
+                        x += left >= kBlock ? kBlock : left;
+                        if (x > cur.x1) break;
                     }
                     if (x > cur.x1) break;
-                    if (!fillable(row, lrow, x)) continue;
+                    if (seen) {
+                        ++classified;  // the fillable pixel found, as fillable() counts it
+                    } else if (!fillable(row, lrow, x)) {
+                        continue;
+                    }
                     ok = take_run(x, ny);
                     x = stack.empty() ? x : std::max(x, stack.back().x1 + 1);
                 }
@@ -871,9 +912,19 @@ struct CircleDetector::Impl {
             const Label* lrow = labels.data() + static_cast<std::size_t>(y) * W;
             for (int x = box.x0; x <= box.x1; x += step) {
                 if (step == 1) {
+                    // To the next unlabelled dark pixel a block at a time (each pixel passed over
+                    // counts as compared, as in the pixel-by-pixel walk).
                     const int x0 = x;
-                    while (x + kBlock - 1 <= box.x1 && !test_block<true>(row + x, lrow + x, thr, epoch).hits)
-                        x += kBlock;
+                    while (x + kBlock <= W && x <= box.x1) {
+                        const int left = box.x1 - x + 1;
+                        const unsigned in_range = left >= kBlock ? (1u << kBlock) - 1 : (1u << left) - 1;
+                        const unsigned hits = test_block<true>(row + x, lrow + x, thr, epoch).hits & in_range;
+                        if (hits) {
+                            x += lowest_bit(hits);
+                            break;
+                        }
+                        x += left >= kBlock ? kBlock : left;
+                    }
                     stats.pixels_classified += x - x0;
                     if (x > box.x1) break;
                 }
