@@ -1,7 +1,8 @@
 // Per-frame cost of the tracking stages on a synthetic comb frame with one 22-px marker:
 // the convolution kernels (ours, and OpenCV's FFT-backed matchTemplate on the same window for
 // comparison), the detector's local search from the last position, and full-frame searches (with
-// the marker, and without it at the tracker's six thresholds, with and without ring splitting).
+// the marker, and without it at the tracker's six thresholds, with and without ring splitting),
+// and the whole tracker on a frame without the marker.
 // Usage: tracker_speed [width height]   (prints a markdown table; docs/evaluation.md)
 #include "whycomb/appearance.h"
 #include "whycomb/body_tracker.h"
@@ -119,5 +120,10 @@ int main(int argc, char** argv) {
                     split ? ", rings split from touching neighbours" : "", out.size(), ms,
                     static_cast<long long>(lost.stats().pixels_classified));
     }
+    // The whole fusion while nothing is held: every frame of a shot without the queen costs this.
+    Tracker tracker;
+    const double lost_ms = time_ms([&] { tracker.process(empty.view()); }, 3);
+    std::printf("| tracker, frame without the marker (lost: full sweep, rings split) | %.2f | %lld |\n", lost_ms,
+                static_cast<long long>(tracker.detector_stats().pixels_classified));
     return 0;
 }

@@ -2,6 +2,8 @@
 #include "render_helpers.h"
 
 #include "whycomb/circle_detector.h"
+#include "whycomb/synth_hive.h"
+#include "whycomb/tracker.h"
 
 #include <gtest/gtest.h>
 
@@ -439,4 +441,41 @@ TEST(Detector, AMarkerWithPartOfItsCentreCoveredIsFoundFromWhatShows) {
     }
     // From most other sides she hides the half of the code that tells its reading.
     EXPECT_GE(found, 2);
+}
+
+// The segmentation's fast path (8-bit pixels, 16 at a time with SSE2 where the machine has it)
+// and its plain path (16-bit pixels, one at a time) must fill the same pixels: on a rendered
+// hive frame, scaled by 256 so that every threshold of the sweep maps exactly, the full-frame
+// search of a lost marker (six thresholds, rings split) compares, fills and examines the same
+// number of pixels and segments, and finds the same markers.
+TEST(Detector, FastAndPlainSegmentationFillTheSamePixels) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.width = 800;
+    cfg.height = 600;
+    cfg.seed = 3;
+    synth::HiveSequence hive(cfg);
+    const Image8 frame = hive.render(30);
+    const int w = frame.width, h = frame.height;
+    std::vector<std::uint16_t> wide(static_cast<std::size_t>(w) * h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            wide[static_cast<std::size_t>(y) * w + x] = static_cast<std::uint16_t>(frame.view().at(x, y) * 256);
+
+    DetectorParams p = tracking_detector_params();
+    p.max_markers = 9;  // look-alikes do not end the sweep early
+    CircleDetector fast(p), plain(p);
+    std::vector<Detection> d8, d16;
+    fast.detect(frame.view(), {}, d8, true, 6, true);
+    plain.detect(ImageView(wide.data(), w, h, w * 2), {}, d16, true, 6, true);
+    const DetectorStats &a = fast.stats(), &b = plain.stats();
+    EXPECT_GT(a.pixels_filled, w * h) << "the sweep should fill most of the frame several times";
+    EXPECT_EQ(a.passes, b.passes);
+    EXPECT_EQ(a.pixels_classified, b.pixels_classified);
+    EXPECT_EQ(a.pixels_filled, b.pixels_filled);
+    EXPECT_EQ(a.candidates, b.candidates);
+    ASSERT_EQ(d8.size(), d16.size());
+    for (std::size_t k = 0; k < d8.size(); ++k) {
+        EXPECT_NEAR(d8[k].x, d16[k].x, 1e-6);
+        EXPECT_NEAR(d8[k].y, d16[k].y, 1e-6);
+    }
 }
