@@ -978,23 +978,34 @@ struct CircleDetector::Impl {
     }
 
     template <class Pixel>
-    void full(const ImageViewT<Pixel>& img, const ImageView& any, int wanted, int max_passes, bool split_rings) {
+    void full(const ImageViewT<Pixel>& img, const ImageView& any, int wanted, int max_passes, bool split_rings,
+              int marker_threshold) {
         const Box box{0, 0, W - 1, H - 1};
         const int range = any.max_value() + 1;
         const int base = global_threshold >= 0 ? global_threshold : range / 2;
         const int passes = std::min(p.threshold_attempts, max_passes);
-        const int near = std::clamp(passes - 2, 0, kNearSteps);  // leaves the sweep one pass
+        // Look-alikes found while the marker is away move the start to their own level (61 on
+        // 1920x1080 falsepos seed 33, where the queen read at 93-127 after the cut back to her
+        // and was found two frames late): her own level goes second then.
+        const int own = marker_threshold >= 0 && passes >= 2 &&
+                                std::abs(marker_threshold - base) >= 2 * range / 16
+                            ? 1 : 0;
+        const int near = std::clamp(passes - 2 - own, 0, kNearSteps);  // leaves the sweep one pass
         for (int attempt = 0; attempt < passes && wanted > 0; ++attempt) {
             int offset = 0;
-            if (attempt > 0 && attempt <= near) {
-                offset = sweep_offset(attempt - 1);
-            } else if (attempt > near) {
+            const int k = attempt > own ? attempt - own : attempt;  // index in the usual order
+            if (own && attempt == 1) {
+                offset = 0;
+            } else if (k > 0 && k <= near) {
+                offset = sweep_offset(k - 1);
+            } else if (k > near) {
                 // The sweep's own turn at the near levels tried above is skipped.
                 if (sweep_index < near) sweep_index = near;
                 offset = sweep_offset(sweep_index);
                 sweep_index = (sweep_index + 1) % kSweepSteps;
             }
-            const int thr = std::clamp(base + offset * range / 16, 1, range - 1);
+            const int thr = own && attempt == 1 ? std::clamp(marker_threshold, 1, range - 1)
+                                                : std::clamp(base + offset * range / 16, 1, range - 1);
             ++stats.full_frame_passes;
             splitting = split_rings;
             wanted -= scan(img, any, thr, box, full_step(), false, 0, 0, 0, wanted);
@@ -1004,14 +1015,14 @@ struct CircleDetector::Impl {
 
     template <class Pixel>
     void detect(const ImageViewT<Pixel>& img, const ImageView& any, const std::vector<SearchHint>& hints,
-                bool full_frame, int max_passes, bool split_rings) {
+                bool full_frame, int max_passes, bool split_rings, int marker_threshold) {
         for (const SearchHint& h : hints) {
             if (static_cast<int>(found.size()) >= p.max_markers) break;
             if (!(h.x >= 0 && h.y >= 0 && h.x < W && h.y < H)) continue;
             near(img, any, h);
         }
         const int missing = p.max_markers - static_cast<int>(found.size());
-        if (missing > 0 && full_frame) full(img, any, missing, max_passes, split_rings);
+        if (missing > 0 && full_frame) full(img, any, missing, max_passes, split_rings, marker_threshold);
         if (!found.empty()) {
             // The next full search starts from the threshold that worked.
             global_threshold = found.front().threshold;
@@ -1072,7 +1083,8 @@ void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint
 }
 
 void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint>& hints,
-                            std::vector<Detection>& out, bool full_frame, int max_passes, bool split_rings) {
+                            std::vector<Detection>& out, bool full_frame, int max_passes, bool split_rings,
+                            int marker_threshold) {
     Impl& m = *impl_;
     m.stats.clear();
     m.found.clear();
@@ -1080,8 +1092,10 @@ void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint
     if (image.empty() || image.width < 3 || image.height < 3) return;
     m.prepare(image.width, image.height, image.format);
     max_passes = std::max(1, max_passes);
-    if (image.format == PixelFormat::Gray8) m.detect(image.as8(), image, hints, full_frame, max_passes, split_rings);
-    else m.detect(image.as16(), image, hints, full_frame, max_passes, split_rings);
+    if (image.format == PixelFormat::Gray8)
+        m.detect(image.as8(), image, hints, full_frame, max_passes, split_rings, marker_threshold);
+    else
+        m.detect(image.as16(), image, hints, full_frame, max_passes, split_rings, marker_threshold);
     out = m.found;
 }
 

@@ -93,6 +93,7 @@ struct Slot {
 struct Tracker::Impl {
     TrackerParams p;
     CircleDetector detector;
+    int marker_threshold = -1;  // threshold of the last accepted detection of a followed marker
     Necklace necklace{2};                  // the ID table, for the appearance of read codes
     const ImageView* frame_image = nullptr;  // the frame being processed
     std::vector<Slot> slots;
@@ -131,6 +132,7 @@ struct Tracker::Impl {
 
     void reset() {
         for (Slot& s : slots) s = Slot{};
+        marker_threshold = -1;
         frame = 0;
         result = FrameResult{};
     }
@@ -179,6 +181,7 @@ struct Tracker::Impl {
     static constexpr int kTeleportFrames = 1;       // frames without a detection before a jump
 
     void accept_detection(Slot& s, int slot_index, Detection& d, const ImageView& img, bool jump) {
+        marker_threshold = d.threshold;
         // After a jump the old position says nothing about the motion.
         const bool had_position = s.active && s.r.state != TrackState::Lost && !jump;
         const double px = s.r.x, py = s.r.y;
@@ -410,7 +413,8 @@ struct Tracker::Impl {
             // Rings are split from touching workers only to acquire a marker (docs/method.md):
             // while every marker is held, a split detection in a rescan changed which frames a
             // hidden queen was held in, for the worse, and added nothing the kernels lacked.
-            detector.detect(img, hints, dets, full, p.detector.threshold_attempts, acquiring);
+            detector.detect(img, hints, dets, full, p.detector.threshold_attempts, acquiring,
+                            acquiring && p.method == Method::WhyComb ? marker_threshold : -1);
             searched_whole_frame = full;
             // The local search found nothing for a followed marker: it is hidden, or the view was
             // cut or moved and the marker is elsewhere. Look at the whole frame before the kernel
@@ -425,7 +429,7 @@ struct Tracker::Impl {
             }
             if (!full && p.method == Method::WhyComb && missed) {
                 detector.detect(img, hints, dets, true, scene_changed ? p.detector.threshold_attempts : kQuickLookPasses,
-                                scene_changed);
+                                scene_changed, scene_changed ? marker_threshold : -1);
                 searched_whole_frame = true;
             }
         }

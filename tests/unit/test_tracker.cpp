@@ -916,3 +916,39 @@ TEST(Tracker, ALarvaFollowedWhileTheQueenWasHiddenGivesWayToHer) {
     EXPECT_GE(first_on_her, 0);
     EXPECT_LE(first_on_her, rescan) << "she waited for more than one full-frame search";
 }
+
+// 1920x1080 `falsepos` seed 33: the queen is followed up to frame 94; frames 100-131 are a shot
+// without her, in which look-alikes move the threshold the full-frame search starts from down
+// to 61; frame 132 cuts back to her, resting in plain view but readable in a full-frame pass at
+// 93-127 only. Her own last level is tried second while the start has drifted that far, so she
+// is found in the first frame of the shot (she was found two frames late, 659 px carried over
+// each, before).
+TEST(Tracker, AfterLookAlikesMovedTheThresholdTheQueensOwnLevelIsTried) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::FalsePos);
+    cfg.seed = 33;
+    cfg.width = 1920;
+    cfg.height = 1080;
+    synth::HiveSequence hive(cfg);
+    Tracker fusion;
+    int detected_before = 0, false_reports = 0, found_again = -1;
+    for (int f = 75; f <= 133; ++f) {
+        synth::FrameTruth truth;
+        const Image8 img = hive.render(f, &truth);
+        const FrameResult r = fusion.process(img.view());
+        const bool reported = !r.markers.empty() && r.markers[0].state != TrackState::Lost;
+        if (f < 100) {
+            detected_before += reported && r.markers[0].state == TrackState::Detected;
+            continue;
+        }
+        if (!truth.marker_present) {
+            false_reports += reported;
+            continue;
+        }
+        if (!reported || found_again >= 0) continue;
+        found_again = f;
+        EXPECT_LT(std::hypot(r.markers[0].x - truth.x, r.markers[0].y - truth.y), 2.0);
+    }
+    EXPECT_GE(detected_before, 5) << "the queen must be followed before the shot without her";
+    EXPECT_EQ(false_reports, 0);
+    EXPECT_EQ(found_again, 132) << "she is in plain view from the cut back to her on";
+}

@@ -70,7 +70,10 @@ public:
     // `split_rings` false this call splits no ring from a touching neighbour
     // (params().split_touching_rings): a tracker that holds its marker needs none.
     void detect(const ImageView& image, const std::vector<SearchHint>& hints, std::vector<Detection>& out,
-                bool full_frame, int max_passes, bool split_rings = true);
+                bool full_frame, int max_passes, bool split_rings = true, int marker_threshold = -1);
+    // `marker_threshold` (>= 0): the level the followed marker was last detected at. When the
+    // full-frame search's start (the threshold of its last detection, which may be a look-alike's)
+    // has drifted two sweep steps or more from it, that level is tried second.
 
     // Local search only: around the hint, at its threshold and then the sweep. No full frame.
     bool detect_near(const ImageView& image, const SearchHint& hint, Detection& out);
