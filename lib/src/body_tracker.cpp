@@ -1,5 +1,7 @@
 #include "whycomb/body_tracker.h"
 
+#include "make_room.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,10 +11,8 @@ template <class Pixel>
 void BodyTracker::capture_impl(const ImageViewT<Pixel>& img, int cx, int cy) {
     const int n = 2 * (half_ / step_) + 1;
     const std::size_t count = static_cast<std::size_t>(n) * n;
-    if (values_.capacity() < count) {  // as in EdgeRingTracker::match(): no allocation per frame
-        values_.reserve(std::max(count, 2 * values_.capacity()));
-        weights_.reserve(values_.capacity());
-    }
+    detail::make_room(values_, count);
+    detail::make_room(weights_, count);
     values_.resize(count);
     weights_.resize(count);
     // Gaussian weights: the queen and the bees on her count most, the static comb at the

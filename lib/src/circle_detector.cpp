@@ -190,6 +190,9 @@ struct CircleDetector::Impl {
             ++classified;
             return dark ? int(row[x]) < t : int(row[x]) >= t;
         };
+        auto test = [&](const Pixel* row, const Label* lrow, int x0) {
+            return dark ? test_block<true>(row + x0, lrow + x0, t, ep) : test_block<false>(row + x0, lrow + x0, t, ep);
+        };
         // Fills the run through (x, y), known fillable; returns false to abort.
         auto take_run = [&](int x, int y) {
             const Pixel* row = img.row(y);
@@ -197,14 +200,11 @@ struct CircleDetector::Impl {
             // A block at a time: the first pixel that is not fillable ends the run (counted
             // when unlabelled, as the pixel-by-pixel test counts it); near the row's ends, one
             // pixel at a time.
-            auto test = [&](int x0) {
-                return dark ? test_block<true>(row + x0, lrow + x0, t, ep) : test_block<false>(row + x0, lrow + x0, t, ep);
-            };
             constexpr unsigned kAll = (1u << kBlock) - 1;
             int l = x, r = x;
             for (;;) {
                 if (l >= kBlock) {
-                    const BlockTest b = test(l - kBlock);  // pixels l-16 .. l-1
+                    const BlockTest b = test(row, lrow, l - kBlock);  // pixels l-16 .. l-1
                     const unsigned stop = ~b.hits & kAll;
                     if (!stop) {
                         classified += kBlock;
@@ -224,7 +224,7 @@ struct CircleDetector::Impl {
             }
             for (;;) {
                 if (r + kBlock < W) {
-                    const BlockTest b = test(r + 1);  // pixels r+1 .. r+16
+                    const BlockTest b = test(row, lrow, r + 1);  // pixels r+1 .. r+16
                     const unsigned stop = ~b.hits & kAll;
                     if (!stop) {
                         classified += kBlock;
@@ -288,8 +288,7 @@ struct CircleDetector::Impl {
                     while (x + kBlock <= W) {
                         const int left = cur.x1 - x + 1;  // pixels of the range from x on
                         const unsigned in_range = left >= kBlock ? (1u << kBlock) - 1 : (1u << left) - 1;
-                        const BlockTest b = dark ? test_block<true>(row + x, lrow + x, t, ep)
-                                                 : test_block<false>(row + x, lrow + x, t, ep);
+                        const BlockTest b = test(row, lrow, x);
                         const unsigned hits = b.hits & in_range;
                         if (hits) {
                             const int k = lowest_bit(hits);
@@ -992,20 +991,22 @@ struct CircleDetector::Impl {
                             ? 1 : 0;
         const int near = std::clamp(passes - 2 - own, 0, kNearSteps);  // leaves the sweep one pass
         for (int attempt = 0; attempt < passes && wanted > 0; ++attempt) {
-            int offset = 0;
-            const int k = attempt > own ? attempt - own : attempt;  // index in the usual order
+            int thr;
             if (own && attempt == 1) {
-                offset = 0;
-            } else if (k > 0 && k <= near) {
-                offset = sweep_offset(k - 1);
-            } else if (k > near) {
-                // The sweep's own turn at the near levels tried above is skipped.
-                if (sweep_index < near) sweep_index = near;
-                offset = sweep_offset(sweep_index);
-                sweep_index = (sweep_index + 1) % kSweepSteps;
+                thr = std::clamp(marker_threshold, 1, range - 1);
+            } else {
+                const int k = attempt > own ? attempt - own : attempt;  // index in the usual order
+                int offset = 0;
+                if (k > 0 && k <= near) {
+                    offset = sweep_offset(k - 1);
+                } else if (k > near) {
+                    // The sweep's own turn at the near levels tried above is skipped.
+                    if (sweep_index < near) sweep_index = near;
+                    offset = sweep_offset(sweep_index);
+                    sweep_index = (sweep_index + 1) % kSweepSteps;
+                }
+                thr = std::clamp(base + offset * range / 16, 1, range - 1);
             }
-            const int thr = own && attempt == 1 ? std::clamp(marker_threshold, 1, range - 1)
-                                                : std::clamp(base + offset * range / 16, 1, range - 1);
             ++stats.full_frame_passes;
             splitting = split_rings;
             wanted -= scan(img, any, thr, box, full_step(), false, 0, 0, 0, wanted);

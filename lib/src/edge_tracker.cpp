@@ -1,5 +1,7 @@
 #include "whycomb/edge_tracker.h"
 
+#include "make_room.h"
+
 #include "whycomb/marker_geometry.h"
 
 #include <algorithm>
@@ -52,10 +54,8 @@ void EdgeRingTracker::init(const Ellipse& marker, const ImageView& image) {
 void EdgeRingTracker::reserve(double half_window) {
     const int side = 2 * static_cast<int>(std::ceil(std::max(half_window, 0.0))) + 2 * reach_ + 1;
     const std::size_t need = static_cast<std::size_t>(side) * side;
-    if (gx_.capacity() < need) {
-        gx_.reserve(std::max(need, 2 * gx_.capacity()));
-        gy_.reserve(gx_.capacity());
-    }
+    detail::make_room(gx_, need);
+    detail::make_room(gy_, need);
     offsets_.reserve(dx_.size());
 }
 
@@ -72,13 +72,10 @@ ConvMatch EdgeRingTracker::match_impl(const ImageViewT<Pixel>& img, double px, d
     // the peak's neighbours), once: every window position then reads it reach^2 times.
     const int rx0 = x0 - reach_ + 1, ry0 = y0 - reach_ + 1;
     const int rw = (x1 - x0) + 2 * reach_ - 1, rh = (y1 - y0) + 2 * reach_ - 1;
-    // The window grows frame by frame while a marker is lost: room for twice the need keeps
-    // that from allocating in every frame (resize() alone would reserve just what it needs).
+    // The window grows frame by frame while a marker is lost.
     const std::size_t need = static_cast<std::size_t>(rw) * rh;
-    if (gx_.capacity() < need) {
-        gx_.reserve(std::max(need, 2 * gx_.capacity()));
-        gy_.reserve(gx_.capacity());
-    }
+    detail::make_room(gx_, need);
+    detail::make_room(gy_, need);
     gx_.resize(need);
     gy_.resize(need);
     for (int y = 0; y < rh; ++y) {
