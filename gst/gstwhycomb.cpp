@@ -128,6 +128,7 @@ enum {
     PROP_MIN_PRINT_SPAN,
     PROP_MAX_RADIUS,
     PROP_THRESHOLD_ATTEMPTS,
+    PROP_THREADS,
     PROP_OVERLAY,
     PROP_OVERLAY_TRAIL,
     PROP_POST_MESSAGES,
@@ -245,6 +246,9 @@ void gst_whycomb_set_property(GObject* object, guint prop_id, const GValue* valu
             case PROP_THRESHOLD_ATTEMPTS:
                 p.detector.threshold_attempts = g_value_get_int(value);
                 break;
+            case PROP_THREADS:
+                p.detector.threads = g_value_get_int(value);
+                break;
             case PROP_OVERLAY:
                 overlay = g_value_get_boolean(value);
                 toggle_overlay = overlay != s.overlay;
@@ -269,7 +273,7 @@ void gst_whycomb_set_property(GObject* object, guint prop_id, const GValue* valu
                 G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
                 return;
         }
-        if (prop_id <= PROP_THRESHOLD_ATTEMPTS) st.params_changed = true;
+        if (prop_id <= PROP_THREADS) st.params_changed = true;
     }
     if (toggle_overlay) {
         // Off: passthrough, frames mapped read-only. On: in place, frames mapped for writing.
@@ -335,6 +339,9 @@ void gst_whycomb_get_property(GObject* object, guint prop_id, GValue* value, GPa
             break;
         case PROP_THRESHOLD_ATTEMPTS:
             g_value_set_int(value, p.detector.threshold_attempts);
+            break;
+        case PROP_THREADS:
+            g_value_set_int(value, p.detector.threads);
             break;
         case PROP_OVERLAY:
             g_value_set_boolean(value, s.overlay);
@@ -787,6 +794,15 @@ void install_properties(GObjectClass* gobject_class) {
             "recovers faster from lighting changes; each try of a full-frame search costs one pass "
             "over the image",
             1, 32, d.detector.threshold_attempts, kLive));
+    g_object_class_install_property(
+        gobject_class, PROP_THREADS,
+        g_param_spec_int(
+            "threads", "Threads",
+            "Threads a full-frame search runs its threshold passes on; 0 = one per core, at most "
+            "threshold-attempts. The result is the same for any number; it only changes how long "
+            "a frame without the marker takes. Each thread beyond the first keeps a label image "
+            "of one byte per pixel",
+            0, 64, d.detector.threads, kLive));
     g_object_class_install_property(
         gobject_class, PROP_OVERLAY,
         g_param_spec_boolean(

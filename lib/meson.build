@@ -8,6 +8,7 @@ whycomb_sources = files(
   'src/inner_filter.cpp',
   'src/code_reader.cpp',
   'src/circle_detector.cpp',
+  'src/pass_pool.cpp',
   'src/marker_profile.cpp',
   'src/appearance.cpp',
   'src/body_tracker.cpp',
@@ -24,11 +25,11 @@ subdir('src/eval')    # appends the evaluation metrics
 
 libwhycomb = static_library('whycomb', whycomb_sources,
   include_directories : whycomb_inc,
-  dependencies : [eigen_dep],
+  dependencies : [eigen_dep, threads_dep],
   pic : true)
 
 whycomb_dep = declare_dependency(link_with : libwhycomb, include_directories : whycomb_inc,
-  dependencies : [eigen_dep])
+  dependencies : [eigen_dep, threads_dep])
 
 # File and plot I/O for the tools and tests (OpenCV).
 whycomb_io_sources = files('io/frame_source.cpp', 'io/track_csv.cpp')

@@ -5,11 +5,14 @@
 #include "whycomb/appearance.h"
 #include "whycomb/marker_profile.h"
 #include "bilinear.h"
+#include "make_room.h"
+#include "pass_pool.h"
 
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -96,9 +99,10 @@ int sweep_offset(int n) {
     return (k / 2 + 1) * (k % 2 ? 1 : -1);
 }
 
-}  // namespace
-
-struct CircleDetector::Impl {
+// One segmentation context: the label image and scratch of one threshold pass at a time, and
+// what the passes it ran found. The detector's own does the local searches and a sequential
+// sweep; the full-frame sweep on several threads gives each thread one (PassPool).
+struct Scanner {
     DetectorParams p;
     CodeReader reader{2, 1};
     DetectorStats stats;
@@ -114,31 +118,34 @@ struct CircleDetector::Impl {
     // Set during a full-frame search that the caller lets split rings (the only search that
     // does: near a followed marker the tracker's kernels see through a worker touching it).
     bool splitting = false;
-    int global_threshold = -1;  // -1: not yet known
-    int sweep_index = 0;
-    PixelFormat last_format = PixelFormat::Gray8;
-
-    explicit Impl(const DetectorParams& params) { configure(params); }
+    // A pass of a parallel sweep stops early once an earlier pass has found all that was
+    // wanted (its result would be thrown away): the sweep's index of this pass and of the
+    // earliest such pass so far.
+    int attempt = 0;
+    const std::atomic<int>* done_at = nullptr;
+    bool abandoned = false;
+    // Where such a pass asked whether a segment repeats a marker found already: a pass that
+    // ran before it in the sweep and found one near any of these places would have changed it.
+    bool record_queries = false;
+    std::vector<std::array<double, 2>> queries;
 
     void configure(const DetectorParams& params) {
-        const std::string err = validate(params);
-        if (!err.empty()) throw std::invalid_argument(err);
         p = params;
         reader = CodeReader(p.bits, p.min_hamming, p.min_code_confidence);
     }
 
-    void prepare(int w, int h, PixelFormat format) {
-        if (format != last_format) {  // thresholds are in the format's grey units
-            last_format = format;
-            global_threshold = -1;
-            sweep_index = 0;
-        }
+    void resize(int w, int h) {
         if (w != W || h != H) {
             W = w;
             H = h;
             labels.assign(static_cast<std::size_t>(W) * H, 0);
             epoch = 0;
         }
+    }
+
+    bool overtaken() {
+        if (done_at && done_at->load(std::memory_order_relaxed) < attempt) abandoned = true;
+        return abandoned;
     }
 
     void begin_pass() {
@@ -335,7 +342,11 @@ struct CircleDetector::Impl {
         return e;
     }
 
-    bool is_duplicate(double x, double y) const {
+    bool is_duplicate(double x, double y) {
+        if (record_queries) {
+            detail::make_room(queries, queries.size() + 1);
+            queries.push_back({x, y});
+        }
         for (const Detection& d : found) {
             const double dx = x - d.x, dy = y - d.y;
             if (dx * dx + dy * dy < d.outer.a * d.outer.a) return true;
@@ -907,6 +918,7 @@ struct CircleDetector::Impl {
             }
         }
         for (int y = box.y0; y <= box.y1; y += step) {
+            if (overtaken()) return got;
             const Pixel* row = img.row(y);
             const Label* lrow = labels.data() + static_cast<std::size_t>(y) * W;
             for (int x = box.x0; x <= box.x1; x += step) {
@@ -946,7 +958,7 @@ struct CircleDetector::Impl {
     }
 
     template <class Pixel>
-    bool near(const ImageViewT<Pixel>& img, const ImageView& any, const SearchHint& h) {
+    bool near(const ImageViewT<Pixel>& img, const ImageView& any, const SearchHint& h, int global_threshold) {
         const double r = std::max(h.radius, p.min_radius);
         const double half = p.local_window_radii * r + 2;
         const Box box{std::max(0, static_cast<int>(std::floor(h.x - half))),
@@ -976,13 +988,91 @@ struct CircleDetector::Impl {
         return false;
     }
 
-    template <class Pixel>
-    void full(const ImageViewT<Pixel>& img, const ImageView& any, int wanted, int max_passes, bool split_rings,
-              int marker_threshold) {
-        const Box box{0, 0, W - 1, H - 1};
-        const int range = any.max_value() + 1;
+};
+
+void add(DetectorStats& a, const DetectorStats& b) {
+    a.pixels_classified += b.pixels_classified;
+    a.pixels_filled += b.pixels_filled;
+    a.passes += b.passes;
+    a.full_frame_passes += b.full_frame_passes;
+    a.candidates += b.candidates;
+    a.rejected_size += b.rejected_size;
+    a.rejected_no_centre += b.rejected_no_centre;
+    a.rejected_area_ratio += b.rejected_area_ratio;
+    a.rejected_concentricity += b.rejected_concentricity;
+    a.rejected_circularity += b.rejected_circularity;
+    a.rejected_inner_filter += b.rejected_inner_filter;
+    a.rejected_radius += b.rejected_radius;
+    a.rejected_profile += b.rejected_profile;
+    a.rejected_code += b.rejected_code;
+    a.rejected_duplicate += b.rejected_duplicate;
+    a.accepted += b.accepted;
+    a.split_rings += b.split_rings;
+    a.partly_covered += b.partly_covered;
+}
+
+}  // namespace
+
+struct CircleDetector::Impl {
+    DetectorParams p;
+    Scanner main;  // local searches, a sweep on one thread, and the merged result
+    int global_threshold = -1;  // -1: not yet known
+    int sweep_index = 0;
+    PixelFormat last_format = PixelFormat::Gray8;
+
+    // The sweep on several threads: one scanner per worker, one result per threshold pass.
+    struct PassResult {
+        std::vector<Detection> found;
+        DetectorStats stats;
+        std::vector<std::array<double, 2>> queries;
+        int got = 0;
+        bool complete = false;
+    };
+    int threads = 1;  // of a full-frame sweep: the parameter, or one per core; at most its passes
+    std::unique_ptr<PassPool> pool;
+    std::vector<std::unique_ptr<Scanner>> workers;
+    std::vector<PassResult> results;
+    std::vector<Detection> prior;
+
+    // One planned pass of the sweep: its threshold and where the sweep stands after it.
+    struct PlannedPass {
+        int threshold;
+        int sweep_index;
+    };
+    std::array<PlannedPass, 32> plan{};
+
+    explicit Impl(const DetectorParams& params) { configure(params); }
+
+    void configure(const DetectorParams& params) {
+        const std::string err = validate(params);
+        if (!err.empty()) throw std::invalid_argument(err);
+        p = params;
+        main.configure(p);
+        main.found.reserve(p.max_markers);
+        for (auto& w : workers) w->configure(p);
+        const int cores = static_cast<int>(std::thread::hardware_concurrency());  // 0: unknown
+        threads = std::clamp(p.threads > 0 ? p.threads : cores, 1, p.threshold_attempts);
+        if (pool && pool->size() != threads) {
+            pool.reset();
+            workers.clear();
+        }
+        results.clear();  // set up again for the new max_markers at the next parallel sweep
+    }
+
+
+    void prepare(int w, int h, PixelFormat format) {
+        if (format != last_format) {  // thresholds are in the format's grey units
+            last_format = format;
+            global_threshold = -1;
+            sweep_index = 0;
+        }
+        main.resize(w, h);
+    }
+
+    // The thresholds of the sweep, in the order they are tried, as a sequential search that
+    // runs all `passes` would try them.
+    void plan_sweep(int passes, int range, int marker_threshold) {
         const int base = global_threshold >= 0 ? global_threshold : range / 2;
-        const int passes = std::min(p.threshold_attempts, max_passes);
         // Look-alikes found while the marker is away move the start to their own level (61 on
         // 1920x1080 falsepos seed 33, where the queen read at 93-127 after the cut back to her
         // and was found two frames late): her own level goes second then.
@@ -990,7 +1080,8 @@ struct CircleDetector::Impl {
                                 std::abs(marker_threshold - base) >= 2 * range / 16
                             ? 1 : 0;
         const int near = std::clamp(passes - 2 - own, 0, kNearSteps);  // leaves the sweep one pass
-        for (int attempt = 0; attempt < passes && wanted > 0; ++attempt) {
+        int sweep = sweep_index;
+        for (int attempt = 0; attempt < passes; ++attempt) {
             int thr;
             if (own && attempt == 1) {
                 thr = std::clamp(marker_threshold, 1, range - 1);
@@ -1001,32 +1092,185 @@ struct CircleDetector::Impl {
                     offset = sweep_offset(k - 1);
                 } else if (k > near) {
                     // The sweep's own turn at the near levels tried above is skipped.
-                    if (sweep_index < near) sweep_index = near;
-                    offset = sweep_offset(sweep_index);
-                    sweep_index = (sweep_index + 1) % kSweepSteps;
+                    if (sweep < near) sweep = near;
+                    offset = sweep_offset(sweep);
+                    sweep = (sweep + 1) % kSweepSteps;
                 }
                 thr = std::clamp(base + offset * range / 16, 1, range - 1);
             }
-            ++stats.full_frame_passes;
-            splitting = split_rings;
-            wanted -= scan(img, any, thr, box, full_step(), false, 0, 0, 0, wanted);
-            splitting = false;
+            plan[attempt] = {thr, sweep};
         }
+    }
+
+    template <class Pixel>
+    int full_pass(Scanner& s, const ImageViewT<Pixel>& img, const ImageView& any, int thr, bool split_rings,
+                  int wanted) {
+        ++s.stats.full_frame_passes;
+        s.splitting = split_rings;
+        const int got = s.scan(img, any, thr, Box{0, 0, s.W - 1, s.H - 1}, s.full_step(), false, 0, 0, 0, wanted);
+        s.splitting = false;
+        return got;
+    }
+
+    template <class Pixel>
+    void full(const ImageViewT<Pixel>& img, const ImageView& any, int wanted, int max_passes, bool split_rings,
+              int marker_threshold) {
+        const int passes = std::min(p.threshold_attempts, max_passes);
+        plan_sweep(passes, any.max_value() + 1, marker_threshold);
+        if (threads > 1 && passes > 1) {
+            parallel_full(img, any, wanted, passes, split_rings);
+            return;
+        }
+        for (int attempt = 0; attempt < passes && wanted > 0; ++attempt) {
+            sweep_index = plan[attempt].sweep_index;
+            wanted -= full_pass(main, img, any, plan[attempt].threshold, split_rings, wanted);
+        }
+    }
+
+    // Every pass of the sweep at once, each from what was found before the sweep, then merged
+    // in sweep order: the result, the statistics and where the sweep stands are those of the
+    // sequential search (same_as_sequential() says which passes must run again for that).
+    template <class Pixel>
+    void parallel_full(const ImageViewT<Pixel>& img, const ImageView& any, int wanted, int passes, bool split_rings) {
+        if (!pool) pool = std::make_unique<PassPool>(threads);
+        while (static_cast<int>(workers.size()) < pool->size()) {
+            workers.push_back(std::make_unique<Scanner>());
+            workers.back()->configure(p);
+        }
+        if (results.empty()) {
+            results.resize(plan.size());
+            for (PassResult& r : results) r.found.reserve(p.max_markers);
+            prior.reserve(p.max_markers);
+            for (auto& w : workers) w->found.reserve(p.max_markers);
+            share_scratch();
+        }
+        std::atomic<int> done_at{passes};
+
+        struct Sweep final : PassPool::Job {
+            Impl& d;
+            const ImageViewT<Pixel>& img;
+            const ImageView& any;
+            bool split_rings;
+            std::atomic<int>& done_at;
+            int first = 0, wanted = 0;
+            Sweep(Impl& d, const ImageViewT<Pixel>& img, const ImageView& any, bool split_rings,
+                  std::atomic<int>& done_at)
+                : d(d), img(img), any(any), split_rings(split_rings), done_at(done_at) {}
+            void run(int worker, int index) override {
+                const int attempt = first + index;
+                PassResult& r = d.results[attempt];
+                r.complete = false;
+                if (done_at.load(std::memory_order_relaxed) < attempt) return;
+                Scanner& s = *d.workers[worker];
+                s.resize(d.main.W, d.main.H);
+                s.found = d.prior;
+                s.stats.clear();
+                s.attempt = attempt;
+                s.done_at = &done_at;
+                s.abandoned = false;
+                s.record_queries = true;
+                s.queries.clear();
+                r.got = d.full_pass(s, img, any, d.plan[attempt].threshold, split_rings, wanted);
+                s.done_at = nullptr;
+                s.record_queries = false;
+                if (s.abandoned) return;
+                r.complete = true;
+                r.found = s.found;
+                r.stats = s.stats;
+                r.queries = s.queries;
+                if (r.got >= wanted) {
+                    int seen = done_at.load();
+                    while (attempt < seen && !done_at.compare_exchange_weak(seen, attempt)) {
+                    }
+                }
+            }
+        } sweep(*this, img, any, split_rings, done_at);
+
+        // Rounds of as many passes as there are threads, each from what the rounds before
+        // found; a round is merged up to its first pass that the merged ones would have changed,
+        // and the next round starts there (a round's first pass is always exact).
+        int first = 0;
+        while (first < passes && wanted > 0) {
+            const int count = std::min(pool->size(), passes - first);
+            if (count == 1) {
+                sweep_index = plan[first].sweep_index;
+                wanted -= full_pass(main, img, any, plan[first].threshold, split_rings, wanted);
+                ++first;
+                continue;
+            }
+            prior = main.found;
+            done_at.store(passes);
+            sweep.first = first;
+            sweep.wanted = wanted;
+            pool->run(sweep, count);
+            share_scratch();
+            int attempt = first;
+            for (; attempt < first + count && wanted > 0; ++attempt) {
+                const PassResult& r = results[attempt];
+                if (!(r.complete && same_as_sequential(r, wanted))) break;
+                sweep_index = plan[attempt].sweep_index;
+                main.found.insert(main.found.end(), r.found.begin() + prior.size(), r.found.end());
+                add(main.stats, r.stats);
+                wanted -= r.got;
+            }
+            first = attempt;
+        }
+    }
+
+    // Whether a pass run from what was found before the sweep is the pass the sequential sweep
+    // runs, now that the passes before it have been merged. It is while they found nothing. After
+    // they found some, the pass stops at fewer markers (run again: it ends the sweep anyway),
+    // and its duplicate tests would have met the new markers (run again where any came near).
+    bool same_as_sequential(const PassResult& r, int wanted) const {
+        if (main.found.size() == prior.size()) return true;
+        if (r.got >= wanted) return false;
+        for (std::size_t k = prior.size(); k < main.found.size(); ++k) {
+            const Detection& d = main.found[k];
+            for (const auto& q : r.queries) {
+                const double dx = q[0] - d.x, dy = q[1] - d.y;
+                if (dx * dx + dy * dy < d.outer.a * d.outer.a) return false;
+            }
+        }
+        return true;
+    }
+
+    // Each scanner's scratch grows to what its passes needed; the next sweep may give any
+    // scanner any threshold, so all get the room the largest needed (once, not per frame).
+    void share_scratch() {
+        std::size_t runs = main.runs.capacity(), stack = main.stack.capacity(), edge = main.edge_points.capacity();
+        std::size_t queries = 0;
+        for (const auto& w : workers) {
+            runs = std::max(runs, w->runs.capacity());
+            stack = std::max(stack, w->stack.capacity());
+            edge = std::max(edge, w->edge_points.capacity());
+            queries = std::max(queries, w->queries.capacity());
+        }
+        const auto reserve = [&](Scanner& s) {
+            s.runs.reserve(runs);
+            s.stack.reserve(stack);
+            s.edge_points.reserve(edge);
+        };
+        reserve(main);
+        for (auto& w : workers) {
+            reserve(*w);
+            w->queries.reserve(queries);
+        }
+        for (PassResult& r : results) r.queries.reserve(queries);
     }
 
     template <class Pixel>
     void detect(const ImageViewT<Pixel>& img, const ImageView& any, const std::vector<SearchHint>& hints,
                 bool full_frame, int max_passes, bool split_rings, int marker_threshold) {
         for (const SearchHint& h : hints) {
-            if (static_cast<int>(found.size()) >= p.max_markers) break;
-            if (!(h.x >= 0 && h.y >= 0 && h.x < W && h.y < H)) continue;
-            near(img, any, h);
+            if (static_cast<int>(main.found.size()) >= p.max_markers) break;
+            if (!(h.x >= 0 && h.y >= 0 && h.x < main.W && h.y < main.H)) continue;
+            main.near(img, any, h, global_threshold);
         }
-        const int missing = p.max_markers - static_cast<int>(found.size());
+        const int missing = p.max_markers - static_cast<int>(main.found.size());
         if (missing > 0 && full_frame) full(img, any, missing, max_passes, split_rings, marker_threshold);
-        if (!found.empty()) {
+        if (!main.found.empty()) {
             // The next full search starts from the threshold that worked.
-            global_threshold = found.front().threshold;
+            global_threshold = main.found.front().threshold;
             sweep_index = 0;
         }
     }
@@ -1058,6 +1302,7 @@ std::string validate(const DetectorParams& p) {
         return "code purity settings must be 0..1 and >= 0";
     if (!(p.min_code_confidence >= 0 && p.min_code_confidence <= 1)) return "min_code_confidence must be 0..1";
     if (p.threshold_attempts < 1 || p.threshold_attempts > 32) return "threshold_attempts must be 1..32";
+    if (p.threads < 0 || p.threads > 64) return "threads must be 0..64 (0: one per core)";
     if (!(p.local_window_radii >= 1.0)) return "local_window_radii must be >= 1";
     if (p.scan_step < 0) return "scan_step must be >= 0";
     if (!(p.covered_min_print >= -1 && p.covered_min_print <= 1)) return "covered_min_print must be -1..1";
@@ -1075,7 +1320,7 @@ CircleDetector& CircleDetector::operator=(CircleDetector&&) noexcept = default;
 
 const DetectorParams& CircleDetector::params() const { return impl_->p; }
 void CircleDetector::set_params(const DetectorParams& params) { impl_->configure(params); }
-const DetectorStats& CircleDetector::stats() const { return impl_->stats; }
+const DetectorStats& CircleDetector::stats() const { return impl_->main.stats; }
 int CircleDetector::global_threshold() const { return impl_->global_threshold; }
 
 void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint>& hints,
@@ -1087,8 +1332,8 @@ void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint
                             std::vector<Detection>& out, bool full_frame, int max_passes, bool split_rings,
                             int marker_threshold) {
     Impl& m = *impl_;
-    m.stats.clear();
-    m.found.clear();
+    m.main.stats.clear();
+    m.main.found.clear();
     out.clear();
     if (image.empty() || image.width < 3 || image.height < 3) return;
     m.prepare(image.width, image.height, image.format);
@@ -1097,7 +1342,7 @@ void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint
         m.detect(image.as8(), image, hints, full_frame, max_passes, split_rings, marker_threshold);
     else
         m.detect(image.as16(), image, hints, full_frame, max_passes, split_rings, marker_threshold);
-    out = m.found;
+    out = m.main.found;
 }
 
 std::vector<Detection> CircleDetector::detect(const ImageView& image, const std::vector<SearchHint>& hints) {
@@ -1108,14 +1353,14 @@ std::vector<Detection> CircleDetector::detect(const ImageView& image, const std:
 
 bool CircleDetector::detect_near(const ImageView& image, const SearchHint& hint, Detection& out) {
     Impl& m = *impl_;
-    m.stats.clear();
-    m.found.clear();
+    m.main.stats.clear();
+    m.main.found.clear();
     if (image.empty() || image.width < 3 || image.height < 3) return false;
     m.prepare(image.width, image.height, image.format);
     bool ok;
-    if (image.format == PixelFormat::Gray8) ok = m.near(image.as8(), image, hint);
-    else ok = m.near(image.as16(), image, hint);
-    if (ok) out = m.found.front();
+    if (image.format == PixelFormat::Gray8) ok = m.main.near(image.as8(), image, hint, m.global_threshold);
+    else ok = m.main.near(image.as16(), image, hint, m.global_threshold);
+    if (ok) out = m.main.found.front();
     return ok;
 }
 

@@ -6,7 +6,7 @@ namespace whycomb::cli {
 
 std::set<std::string> detector_option_names() {
     return {"bits", "family", "max-markers", "min-radius", "max-radius", "inner-range-min", "inner-range-max",
-            "threshold-attempts", "hamming"};
+            "threshold-attempts", "hamming", "threads"};
 }
 
 std::string detector_option_help() {
@@ -20,6 +20,8 @@ std::string detector_option_help() {
            "  --inner-range-max D   inner-segment filter, upper bound of d (default per family)\n"
            "  --threshold-attempts N  thresholds tried per image when nothing is found (default 4;\n"
            "                        6 when tracking)\n"
+           "  --threads N           threads of a full-frame search, 1..64 (default 0: one per core);\n"
+           "                        the result is the same for any number\n"
            "  --no-filter           disable the inner-segment filter\n";
 }
 
@@ -35,6 +37,7 @@ DetectorParams detector_params_from(const Args& a, const DetectorParams& base) {
     p.inner_d_min = a.num("inner-range-min", p.inner_d_min);
     p.inner_d_max = a.num("inner-range-max", p.inner_d_max);
     p.threshold_attempts = static_cast<int>(a.integer("threshold-attempts", p.threshold_attempts));
+    p.threads = static_cast<int>(a.integer("threads", p.threads));
     if (a.flag("no-filter")) p.inner_filter = false;
     const std::string err = validate(p);
     if (!err.empty()) throw std::invalid_argument(err);

@@ -19,6 +19,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <thread>
 #include <cstdlib>
 #include <functional>
 
@@ -109,21 +110,34 @@ int main(int argc, char** argv) {
     // The tracker's search while no marker is held, over a frame without one: six thresholds,
     // nine candidates wanted (one marker and the tracker's spares), so look-alikes found on
     // the comb do not end it early.
+    // The sweep's passes run on `threads` threads (DetectorParams::threads): one, and one per
+    // core of this machine (the default), with the same result.
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const Image8 empty = to_image8(synth::render_comb(w, h, cp).canvas);
     for (const bool split : {false, true}) {
-        DetectorParams tp = tracking_detector_params();
-        tp.max_markers = 9;
-        tp.split_touching_rings = split;
-        CircleDetector lost(tp);
-        const double ms = time_ms([&] { lost.detect(empty.view(), {}, out, true, 6); }, 3);
-        std::printf("| detector, full frame, no marker, 6 thresholds%s, look-alikes found: %zu | %.2f | %lld |\n",
-                    split ? ", rings split from touching neighbours" : "", out.size(), ms,
-                    static_cast<long long>(lost.stats().pixels_classified));
+        for (const int threads : {1, cores}) {
+            if (threads == cores && cores == 1) continue;
+            DetectorParams tp = tracking_detector_params();
+            tp.max_markers = 9;
+            tp.split_touching_rings = split;
+            tp.threads = threads;
+            CircleDetector lost(tp);
+            const double ms = time_ms([&] { lost.detect(empty.view(), {}, out, true, 6); }, 3);
+            std::printf("| detector, full frame, no marker, 6 thresholds%s, %d thread%s, look-alikes found: %zu | %.2f | %lld |\n",
+                        split ? ", rings split from touching neighbours" : "", threads, threads > 1 ? "s" : "",
+                        out.size(), ms, static_cast<long long>(lost.stats().pixels_classified));
+        }
     }
     // The whole fusion while nothing is held: every frame of a shot without the queen costs this.
-    Tracker tracker;
-    const double lost_ms = time_ms([&] { tracker.process(empty.view()); }, 3);
-    std::printf("| tracker, frame without the marker (lost: full sweep, rings split) | %.2f | %lld |\n", lost_ms,
-                static_cast<long long>(tracker.detector_stats().pixels_classified));
+    for (const int threads : {1, cores}) {
+        if (threads == cores && cores == 1) continue;
+        TrackerParams tp;
+        tp.detector.threads = threads;
+        Tracker tracker(tp);
+        const double lost_ms = time_ms([&] { tracker.process(empty.view()); }, 3);
+        std::printf("| tracker, frame without the marker (lost: full sweep, rings split), %d thread%s | %.2f | %lld |\n",
+                    threads, threads > 1 ? "s" : "", lost_ms,
+                    static_cast<long long>(tracker.detector_stats().pixels_classified));
+    }
     return 0;
 }

@@ -479,3 +479,81 @@ TEST(Detector, FastAndPlainSegmentationFillTheSamePixels) {
         EXPECT_NEAR(d8[k].y, d16[k].y, 1e-6);
     }
 }
+
+// Three 40-px markers side by side whose prints segment at different thresholds: a plain one,
+// one whose ring is dark only above about 150 and one whose paper is bright only below 90.
+Image8 three_contrasts() {
+    Canvas c(420, 140, 170);
+    const int levels[3][2] = {{25, 225}, {150, 240}, {10, 90}};
+    for (int k = 0; k < 3; ++k) {
+        MarkerPose pose;
+        pose.x = 70.4 + 140 * k;
+        pose.y = 70.7;
+        pose.radius = 20;
+        MarkerLook look;
+        look.word = Necklace(2).word(1);
+        look.black = levels[k][0];
+        look.white = levels[k][1];
+        draw_marker(c, pose, look, 3);
+    }
+    gaussian_blur(c, 0.8);
+    return to_image8(c);
+}
+
+// The full-frame sweep runs its threshold passes on several threads and merges them in sweep
+// order: any number of threads must give what one gives, call after call (the sweep carries
+// on from frame to frame), in the detections, the statistics and the next start threshold.
+// The frames cover each way a sweep ends: a hive frame with look-alikes where several markers
+// are wanted (the passes after the first success are run again from what it found), a print
+// that only the fifth threshold segments (the later passes are abandoned), and frames with
+// nothing to find (every pass runs, and the sweep moves on).
+TEST(Detector, ASweepOnSeveralThreadsGivesTheSequentialResult) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.width = 800;
+    cfg.height = 600;
+    cfg.seed = 3;
+    synth::HiveSequence hive(cfg);
+    const Image8 comb = hive.render(30);
+    const Image8 faint = dim_marker(150, 240);  // its ring is dark only above the sweep's start
+    const Image8 empty(200, 160, 128);
+    const Image8 three = three_contrasts();
+    struct Call {
+        const Image8* frame;
+        int max_markers;
+    };
+    const std::vector<Call> calls = {{&comb, 9}, {&empty, 1}, {&faint, 1}, {&empty, 1}, {&empty, 1},
+                                     {&three, 3}, {&comb, 9}, {&faint, 1}, {&three, 2}, {&comb, 1}};
+
+    const auto run = [&](int threads) {
+        std::vector<std::string> log;
+        DetectorParams p = tracking_detector_params();
+        p.threads = threads;
+        CircleDetector det(p);
+        for (const Call& c : calls) {
+            p.max_markers = c.max_markers;
+            det.set_params(p);
+            std::vector<Detection> out;
+            det.detect(c.frame->view(), {}, out, true, 6, true);
+            const DetectorStats& s = det.stats();
+            std::string line = "passes " + std::to_string(s.passes) + " full " + std::to_string(s.full_frame_passes) +
+                               " classified " + std::to_string(s.pixels_classified) + " filled " +
+                               std::to_string(s.pixels_filled) + " candidates " + std::to_string(s.candidates) +
+                               " accepted " + std::to_string(s.accepted) + " duplicates " +
+                               std::to_string(s.rejected_duplicate) + " next " + std::to_string(det.global_threshold());
+            for (const Detection& d : out)
+                line += " | " + std::to_string(d.x) + "," + std::to_string(d.y) + " thr " + std::to_string(d.threshold) +
+                        " id " + std::to_string(d.id);
+            log.push_back(line);
+        }
+        return log;
+    };
+    const std::vector<std::string> one = run(1);
+    ASSERT_NE(one[2].find(" | "), std::string::npos) << "the faint print should be found: " << one[2];
+    EXPECT_NE(one[2].find("full 5 "), std::string::npos) << "the faint print should need five passes: " << one[2];
+    EXPECT_NE(one[0].find("full 6 "), std::string::npos) << "look-alikes should keep the sweep going: " << one[0];
+    for (int threads : {2, 3, 6}) {
+        const std::vector<std::string> many = run(threads);
+        for (std::size_t k = 0; k < calls.size(); ++k)
+            EXPECT_EQ(many[k], one[k]) << threads << " threads, call " << k;
+    }
+}

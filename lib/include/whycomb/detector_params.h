@@ -110,6 +110,10 @@ struct DetectorParams {
     // one per frame). More recovers faster from lighting changes; each try of a full-frame
     // search costs one pass over the image.
     int threshold_attempts = 4;
+    // Threads a full-frame search runs its threshold passes on (0: one per core), at most
+    // threshold_attempts. The result is the same for any number; each thread beyond the first
+    // keeps its own label image (one byte per pixel).
+    int threads = 0;
     // A tracked marker is first searched in a window of this many outer radii around its last
     // position before the whole frame is scanned.
     double local_window_radii = 3.0;
