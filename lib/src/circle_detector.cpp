@@ -126,7 +126,6 @@ struct Scanner {
     bool abandoned = false;
     // Where such a pass asked whether a segment repeats a marker found already: a pass that
     // ran before it in the sweep and found one near any of these places would have changed it.
-    bool record_queries = false;
     std::vector<std::array<double, 2>> queries;
 
     void configure(const DetectorParams& params) {
@@ -343,7 +342,7 @@ struct Scanner {
     }
 
     bool is_duplicate(double x, double y) {
-        if (record_queries) {
+        if (done_at) {
             detail::make_room(queries, queries.size() + 1);
             queries.push_back({x, y});
         }
@@ -987,29 +986,7 @@ struct Scanner {
         }
         return false;
     }
-
 };
-
-void add(DetectorStats& a, const DetectorStats& b) {
-    a.pixels_classified += b.pixels_classified;
-    a.pixels_filled += b.pixels_filled;
-    a.passes += b.passes;
-    a.full_frame_passes += b.full_frame_passes;
-    a.candidates += b.candidates;
-    a.rejected_size += b.rejected_size;
-    a.rejected_no_centre += b.rejected_no_centre;
-    a.rejected_area_ratio += b.rejected_area_ratio;
-    a.rejected_concentricity += b.rejected_concentricity;
-    a.rejected_circularity += b.rejected_circularity;
-    a.rejected_inner_filter += b.rejected_inner_filter;
-    a.rejected_radius += b.rejected_radius;
-    a.rejected_profile += b.rejected_profile;
-    a.rejected_code += b.rejected_code;
-    a.rejected_duplicate += b.rejected_duplicate;
-    a.accepted += b.accepted;
-    a.split_rings += b.split_rings;
-    a.partly_covered += b.partly_covered;
-}
 
 }  // namespace
 
@@ -1058,7 +1035,6 @@ struct CircleDetector::Impl {
         }
         results.clear();  // set up again for the new max_markers at the next parallel sweep
     }
-
 
     void prepare(int w, int h, PixelFormat format) {
         if (format != last_format) {  // thresholds are in the format's grey units
@@ -1117,21 +1093,25 @@ struct CircleDetector::Impl {
               int marker_threshold) {
         const int passes = std::min(p.threshold_attempts, max_passes);
         plan_sweep(passes, any.max_value() + 1, marker_threshold);
-        if (threads > 1 && passes > 1) {
-            parallel_full(img, any, wanted, passes, split_rings);
-            return;
-        }
-        for (int attempt = 0; attempt < passes && wanted > 0; ++attempt) {
-            sweep_index = plan[attempt].sweep_index;
-            wanted -= full_pass(main, img, any, plan[attempt].threshold, split_rings, wanted);
+        const int round = threads > 1 && passes > 1 ? start_workers() : 1;
+        // Rounds of as many passes as there are threads, each from what the rounds before found;
+        // a round is merged up to its first pass that the merged ones would have changed, and the
+        // next round starts there (a round's first pass is always exact). One thread: rounds of one.
+        int first = 0;
+        while (first < passes && wanted > 0) {
+            const int count = std::min(round, passes - first);
+            if (count > 1) {
+                first = parallel_round(img, any, first, count, wanted, split_rings);
+                continue;
+            }
+            sweep_index = plan[first].sweep_index;
+            wanted -= full_pass(main, img, any, plan[first].threshold, split_rings, wanted);
+            ++first;
         }
     }
 
-    // Every pass of the sweep at once, each from what was found before the sweep, then merged
-    // in sweep order: the result, the statistics and where the sweep stands are those of the
-    // sequential search (same_as_sequential() says which passes must run again for that).
-    template <class Pixel>
-    void parallel_full(const ImageViewT<Pixel>& img, const ImageView& any, int wanted, int passes, bool split_rings) {
+    // The pool, a scanner per thread and a result per pass, made once; returns the threads.
+    int start_workers() {
         if (!pool) pool = std::make_unique<PassPool>(threads);
         while (static_cast<int>(workers.size()) < pool->size()) {
             workers.push_back(std::make_unique<Scanner>());
@@ -1144,18 +1124,27 @@ struct CircleDetector::Impl {
             for (auto& w : workers) w->found.reserve(p.max_markers);
             share_scratch();
         }
-        std::atomic<int> done_at{passes};
+        return pool->size();
+    }
 
-        struct Sweep final : PassPool::Job {
+    // Passes first .. first+count-1 at once, each from what was found before them, merged in
+    // sweep order for as long as each is the pass the sequential sweep runs (same_as_sequential):
+    // the result, the statistics and where the sweep stands are the sequential search's. Returns
+    // the first pass not merged.
+    template <class Pixel>
+    int parallel_round(const ImageViewT<Pixel>& img, const ImageView& any, int first, int count, int& wanted,
+                       bool split_rings) {
+        std::atomic<int> done_at{first + count};
+        struct Round final : PassPool::Job {
             Impl& d;
             const ImageViewT<Pixel>& img;
             const ImageView& any;
+            int first, wanted;
             bool split_rings;
             std::atomic<int>& done_at;
-            int first = 0, wanted = 0;
-            Sweep(Impl& d, const ImageViewT<Pixel>& img, const ImageView& any, bool split_rings,
-                  std::atomic<int>& done_at)
-                : d(d), img(img), any(any), split_rings(split_rings), done_at(done_at) {}
+            Round(Impl& d, const ImageViewT<Pixel>& img, const ImageView& any, int first, int wanted,
+                  bool split_rings, std::atomic<int>& done_at)
+                : d(d), img(img), any(any), first(first), wanted(wanted), split_rings(split_rings), done_at(done_at) {}
             void run(int worker, int index) override {
                 const int attempt = first + index;
                 PassResult& r = d.results[attempt];
@@ -1165,14 +1154,12 @@ struct CircleDetector::Impl {
                 s.resize(d.main.W, d.main.H);
                 s.found = d.prior;
                 s.stats.clear();
+                s.queries.clear();
                 s.attempt = attempt;
                 s.done_at = &done_at;
                 s.abandoned = false;
-                s.record_queries = true;
-                s.queries.clear();
                 r.got = d.full_pass(s, img, any, d.plan[attempt].threshold, split_rings, wanted);
                 s.done_at = nullptr;
-                s.record_queries = false;
                 if (s.abandoned) return;
                 r.complete = true;
                 r.found = s.found;
@@ -1184,40 +1171,24 @@ struct CircleDetector::Impl {
                     }
                 }
             }
-        } sweep(*this, img, any, split_rings, done_at);
-
-        // Rounds of as many passes as there are threads, each from what the rounds before
-        // found; a round is merged up to its first pass that the merged ones would have changed,
-        // and the next round starts there (a round's first pass is always exact).
-        int first = 0;
-        while (first < passes && wanted > 0) {
-            const int count = std::min(pool->size(), passes - first);
-            if (count == 1) {
-                sweep_index = plan[first].sweep_index;
-                wanted -= full_pass(main, img, any, plan[first].threshold, split_rings, wanted);
-                ++first;
-                continue;
-            }
-            prior = main.found;
-            done_at.store(passes);
-            sweep.first = first;
-            sweep.wanted = wanted;
-            pool->run(sweep, count);
-            share_scratch();
-            int attempt = first;
-            for (; attempt < first + count && wanted > 0; ++attempt) {
-                const PassResult& r = results[attempt];
-                if (!(r.complete && same_as_sequential(r, wanted))) break;
-                sweep_index = plan[attempt].sweep_index;
-                main.found.insert(main.found.end(), r.found.begin() + prior.size(), r.found.end());
-                add(main.stats, r.stats);
-                wanted -= r.got;
-            }
-            first = attempt;
+        };
+        prior = main.found;
+        Round job(*this, img, any, first, wanted, split_rings, done_at);
+        pool->run(job, count);
+        share_scratch();
+        int attempt = first;
+        for (; attempt < first + count && wanted > 0; ++attempt) {
+            const PassResult& r = results[attempt];
+            if (!(r.complete && same_as_sequential(r, wanted))) break;
+            sweep_index = plan[attempt].sweep_index;
+            main.found.insert(main.found.end(), r.found.begin() + prior.size(), r.found.end());
+            main.stats += r.stats;
+            wanted -= r.got;
         }
+        return attempt;
     }
 
-    // Whether a pass run from what was found before the sweep is the pass the sequential sweep
+    // Whether a pass run from what was found before its round is the pass the sequential sweep
     // runs, now that the passes before it have been merged. It is while they found nothing. After
     // they found some, the pass stops at fewer markers (run again: it ends the sweep anyway),
     // and its duplicate tests would have met the new markers (run again where any came near).
@@ -1275,6 +1246,28 @@ struct CircleDetector::Impl {
         }
     }
 };
+
+DetectorStats& DetectorStats::operator+=(const DetectorStats& o) {
+    pixels_classified += o.pixels_classified;
+    pixels_filled += o.pixels_filled;
+    passes += o.passes;
+    full_frame_passes += o.full_frame_passes;
+    candidates += o.candidates;
+    rejected_size += o.rejected_size;
+    rejected_no_centre += o.rejected_no_centre;
+    rejected_area_ratio += o.rejected_area_ratio;
+    rejected_concentricity += o.rejected_concentricity;
+    rejected_circularity += o.rejected_circularity;
+    rejected_inner_filter += o.rejected_inner_filter;
+    rejected_radius += o.rejected_radius;
+    rejected_profile += o.rejected_profile;
+    rejected_code += o.rejected_code;
+    rejected_duplicate += o.rejected_duplicate;
+    accepted += o.accepted;
+    split_rings += o.split_rings;
+    partly_covered += o.partly_covered;
+    return *this;
+}
 
 double required_purity(const DetectorParams& p, double semi_minor) {
     const double cap = 0.7;  // what the smallest markers of the sweep still reach (docs/method.md)

@@ -113,10 +113,10 @@ int main(int argc, char** argv) {
     // The sweep's passes run on `threads` threads (DetectorParams::threads): one, and one per
     // core of this machine (the default), with the same result.
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const std::vector<int> thread_counts = cores > 1 ? std::vector<int>{1, cores} : std::vector<int>{1};
     const Image8 empty = to_image8(synth::render_comb(w, h, cp).canvas);
     for (const bool split : {false, true}) {
-        for (const int threads : {1, cores}) {
-            if (threads == cores && cores == 1) continue;
+        for (const int threads : thread_counts) {
             DetectorParams tp = tracking_detector_params();
             tp.max_markers = 9;
             tp.split_touching_rings = split;
@@ -129,8 +129,7 @@ int main(int argc, char** argv) {
         }
     }
     // The whole fusion while nothing is held: every frame of a shot without the queen costs this.
-    for (const int threads : {1, cores}) {
-        if (threads == cores && cores == 1) continue;
+    for (const int threads : thread_counts) {
         TrackerParams tp;
         tp.detector.threads = threads;
         Tracker tracker(tp);

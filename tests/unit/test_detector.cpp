@@ -443,18 +443,26 @@ TEST(Detector, AMarkerWithPartOfItsCentreCoveredIsFoundFromWhatShows) {
     EXPECT_GE(found, 2);
 }
 
+namespace {
+
+// An 800x600 frame of the `occluded` preset (seed 3, frame 30): comb, bees, look-alikes.
+Image8 hive_frame() {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.width = 800;
+    cfg.height = 600;
+    cfg.seed = 3;
+    return synth::HiveSequence(cfg).render(30);
+}
+
+}  // namespace
+
 // The segmentation's fast path (8-bit pixels, 16 at a time with SSE2 where the machine has it)
 // and its plain path (16-bit pixels, one at a time) must fill the same pixels: on a rendered
 // hive frame, scaled by 256 so that every threshold of the sweep maps exactly, the full-frame
 // search of a lost marker (six thresholds, rings split) compares, fills and examines the same
 // number of pixels and segments, and finds the same markers.
 TEST(Detector, FastAndPlainSegmentationFillTheSamePixels) {
-    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
-    cfg.width = 800;
-    cfg.height = 600;
-    cfg.seed = 3;
-    synth::HiveSequence hive(cfg);
-    const Image8 frame = hive.render(30);
+    const Image8 frame = hive_frame();
     const int w = frame.width, h = frame.height;
     std::vector<std::uint16_t> wide(static_cast<std::size_t>(w) * h);
     for (int y = 0; y < h; ++y)
@@ -480,6 +488,8 @@ TEST(Detector, FastAndPlainSegmentationFillTheSamePixels) {
     }
 }
 
+namespace {
+
 // Three 40-px markers side by side whose prints segment at different thresholds: a plain one,
 // one whose ring is dark only above about 150 and one whose paper is bright only below 90.
 Image8 three_contrasts() {
@@ -500,20 +510,17 @@ Image8 three_contrasts() {
     return to_image8(c);
 }
 
+}  // namespace
+
 // The full-frame sweep runs its threshold passes on several threads and merges them in sweep
 // order: any number of threads must give what one gives, call after call (the sweep carries
 // on from frame to frame), in the detections, the statistics and the next start threshold.
-// The frames cover each way a sweep ends: a hive frame with look-alikes where several markers
-// are wanted (the passes after the first success are run again from what it found), a print
-// that only the fifth threshold segments (the later passes are abandoned), and frames with
-// nothing to find (every pass runs, and the sweep moves on).
+// The frames cover each way a sweep ends: prints found again by later passes while more
+// markers are wanted (a pass that met a marker found before it runs again from what was found),
+// a print that only the fifth threshold segments (the later passes are abandoned), a hive frame
+// and empty frames with nothing to find (every pass runs, and the sweep moves on).
 TEST(Detector, ASweepOnSeveralThreadsGivesTheSequentialResult) {
-    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
-    cfg.width = 800;
-    cfg.height = 600;
-    cfg.seed = 3;
-    synth::HiveSequence hive(cfg);
-    const Image8 comb = hive.render(30);
+    const Image8 comb = hive_frame();
     const Image8 faint = dim_marker(150, 240);  // its ring is dark only above the sweep's start
     const Image8 empty(200, 160, 128);
     const Image8 three = three_contrasts();
@@ -522,7 +529,7 @@ TEST(Detector, ASweepOnSeveralThreadsGivesTheSequentialResult) {
         int max_markers;
     };
     const std::vector<Call> calls = {{&comb, 9}, {&empty, 1}, {&faint, 1}, {&empty, 1}, {&empty, 1},
-                                     {&three, 3}, {&comb, 9}, {&faint, 1}, {&three, 2}, {&comb, 1}};
+                                     {&three, 9}, {&comb, 9}, {&faint, 1}, {&three, 2}, {&comb, 1}};
 
     const auto run = [&](int threads) {
         std::vector<std::string> log;

@@ -46,6 +46,7 @@ struct DetectorStats {
     std::int64_t split_rings = 0;        // of those, rings split from a touching dark neighbour
     std::int64_t partly_covered = 0;     // of those, with part of the centre covered too
     void clear() { *this = DetectorStats{}; }
+    DetectorStats& operator+=(const DetectorStats& o);
 };
 
 class CircleDetector {
