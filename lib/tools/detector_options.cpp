@@ -20,7 +20,7 @@ std::string detector_option_help() {
            "  --inner-range-max D   inner-segment filter, upper bound of d (default per family)\n"
            "  --threshold-attempts N  thresholds tried per image when nothing is found (default 4;\n"
            "                        6 when tracking)\n"
-           "  --threads N           threads of a full-frame search, 1..64 (default 0: one per core);\n"
+           "  --threads N           threads of a full-frame search, 0..64 (default 0: one per core);\n"
            "                        the result is the same for any number\n"
            "  --no-filter           disable the inner-segment filter\n";
 }
