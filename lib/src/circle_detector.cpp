@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -958,14 +959,19 @@ struct Scanner {
 
     template <class Pixel>
     bool near(const ImageViewT<Pixel>& img, const ImageView& any, const SearchHint& h, int global_threshold) {
-        const double r = std::max(h.radius, p.min_radius);
-        const double half = p.local_window_radii * r + 2;
+        // A hint comes from the caller: off the frame (or not a number) it finds nothing, and a
+        // size or a threshold that no marker in this frame can have counts as unknown.
+        if (!(h.x >= 0 && h.y >= 0 && h.x < W && h.y < H)) return false;
+        const double frame_size = std::max(W, H);
+        const double hint_radius = std::isfinite(h.radius) && h.radius > 0 ? std::min(h.radius, frame_size) : 0;
+        const double r = std::max(hint_radius, p.min_radius);
+        const double half = std::min(p.local_window_radii * r + 2, frame_size);
         const Box box{std::max(0, static_cast<int>(std::floor(h.x - half))),
                       std::max(0, static_cast<int>(std::floor(h.y - half))),
                       std::min(W - 1, static_cast<int>(std::ceil(h.x + half))),
                       std::min(H - 1, static_cast<int>(std::ceil(h.y + half)))};
         if (box.x0 > box.x1 || box.y0 > box.y1) return false;
-        int thr = h.threshold >= 0 ? h.threshold : global_threshold;
+        int thr = h.threshold >= 0 && h.threshold <= any.max_value() ? h.threshold : global_threshold;
         if (thr < 0) thr = (any.max_value() + 1) / 2;
         if (scan(img, any, thr, box, 1, true, h.x, h.y, 2.0 * r + 2, 1)) return true;
         // Other thresholds from the window's own range: lighting may have changed locally.
@@ -1274,29 +1280,63 @@ double required_purity(const DetectorParams& p, double semi_minor) {
     return std::min(cap, std::max(p.min_code_purity, 1.0 - p.code_purity_px / std::max(semi_minor, 1e-9)));
 }
 
+// Larger than any marker a camera frame can hold; bounds the search windows built from a radius.
+constexpr double kMaxRadiusPx = 10000;
+
 std::string validate(const DetectorParams& p) {
+    // NaN passes every `x < limit` test below, and an infinity some: refuse both first.
+    const std::pair<const char*, double> numbers[] = {
+        {"max_radius", p.max_radius},
+        {"area_ratio_tolerance", p.area_ratio_tolerance},
+        {"concentricity_abs_px", p.concentricity_abs_px},
+        {"concentricity_ratio", p.concentricity_ratio},
+        {"circularity_tolerance", p.circularity_tolerance},
+        {"inner_d_min", p.inner_d_min},
+        {"inner_d_max", p.inner_d_max},
+        {"min_radius", p.min_radius},
+        {"min_profile", p.min_profile},
+        {"edge_rms_abs", p.edge_rms_abs},
+        {"edge_rms_px", p.edge_rms_px},
+        {"min_code_confidence", p.min_code_confidence},
+        {"code_residual_abs_px", p.code_residual_abs_px},
+        {"code_residual_ratio", p.code_residual_ratio},
+        {"min_code_purity", p.min_code_purity},
+        {"code_purity_px", p.code_purity_px},
+        {"weak_code_purity", p.weak_code_purity},
+        {"weak_code_confidence", p.weak_code_confidence},
+        {"covered_min_print", p.covered_min_print},
+        {"covered_min_rim", p.covered_min_rim},
+        {"covered_min_code_confidence", p.covered_min_code_confidence},
+        {"covered_min_code_purity", p.covered_min_code_purity},
+        {"local_window_radii", p.local_window_radii},
+    };
+    for (const auto& [name, v] : numbers)
+        if (!std::isfinite(v)) return std::string(name) + " must be a finite number, got " + std::to_string(v);
     if (p.bits < geometry::kMinBits || p.bits > geometry::kMaxBits)
         return "bits must be " + std::to_string(geometry::kMinBits) + ".." + std::to_string(geometry::kMaxBits) +
                ", got " + std::to_string(p.bits);
     if (p.min_hamming < 1 || p.min_hamming > p.bits) return "min_hamming must be 1..bits";
     if (p.max_markers < 1 || p.max_markers > 1024) return "max_markers must be 1..1024";
     if (p.min_segment_pixels < 1) return "min_segment_pixels must be >= 1";
-    if (p.max_radius < 0) return "max_radius must be >= 0";
+    if (p.max_radius < 0 || p.max_radius > kMaxRadiusPx) return "max_radius must be 0..10000 px (0: no limit)";
     if (!(p.area_ratio_tolerance > 0)) return "area_ratio_tolerance must be > 0";
     if (p.concentricity_abs_px < 0 || p.concentricity_ratio < 0) return "concentricity tolerances must be >= 0";
     if (!(p.circularity_tolerance > 0)) return "circularity_tolerance must be > 0";
     if (p.inner_d_min < 0 || p.inner_d_max < 0 || (p.inner_d_max > 0 && p.inner_d_min > p.inner_d_max))
         return "inner range must satisfy 0 <= min <= max";
-    if (p.min_radius < 0) return "min_radius must be >= 0";
+    if (p.min_radius < 0 || p.min_radius > kMaxRadiusPx) return "min_radius must be 0..10000 px";
     if (!(p.min_profile >= 0 && p.min_profile <= 1)) return "min_profile must be 0..1";
     if (p.code_residual_abs_px < 0 || p.code_residual_ratio < 0) return "code residual tolerances must be >= 0";
     if (p.edge_rms_abs < 0 || p.edge_rms_px < 0) return "edge roundness tolerances must be >= 0";
     if (!(p.min_code_purity >= 0 && p.min_code_purity <= 1) || p.code_purity_px < 0)
         return "code purity settings must be 0..1 and >= 0";
     if (!(p.min_code_confidence >= 0 && p.min_code_confidence <= 1)) return "min_code_confidence must be 0..1";
+    if (!(p.weak_code_purity >= 0 && p.weak_code_purity <= 1) ||
+        !(p.weak_code_confidence >= 0 && p.weak_code_confidence <= 1))
+        return "weak_code_purity and weak_code_confidence must be 0..1";
     if (p.threshold_attempts < 1 || p.threshold_attempts > 32) return "threshold_attempts must be 1..32";
     if (p.threads < 0 || p.threads > 64) return "threads must be 0..64 (0: one per core)";
-    if (!(p.local_window_radii >= 1.0)) return "local_window_radii must be >= 1";
+    if (!(p.local_window_radii >= 1.0 && p.local_window_radii <= 100)) return "local_window_radii must be 1..100";
     if (p.scan_step < 0) return "scan_step must be >= 0";
     if (!(p.covered_min_print >= -1 && p.covered_min_print <= 1)) return "covered_min_print must be -1..1";
     if (!(p.covered_min_rim >= 0 && p.covered_min_rim <= 2)) return "covered_min_rim must be 0..2";

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace whycomb {
 
@@ -43,12 +44,19 @@ const char* to_string(TrackState s) {
 std::string validate(const TrackerParams& p) {
     std::string e = validate(p.detector);
     if (!e.empty()) return e;
+    const std::pair<const char*, double> numbers[] = {
+        {"search_window", p.search_window}, {"min_correlation", p.min_correlation},
+        {"max_speed", p.max_speed},         {"min_appearance", p.min_appearance},
+        {"min_rim_step", p.min_rim_step},   {"min_print_span", p.min_print_span},
+    };
+    for (const auto& [name, v] : numbers)
+        if (!std::isfinite(v)) return std::string(name) + " must be a finite number, got " + std::to_string(v);
     if (p.target_id < 0) return "target_id must be >= 0";
     if (p.max_markers < 1 || p.max_markers > 64) return "max_markers must be 1..64";
     if (!(p.search_window >= 0.5 && p.search_window <= 20)) return "search_window must be 0.5..20 radii";
     if (!(p.min_correlation >= 0 && p.min_correlation <= 1)) return "min_correlation must be 0..1";
     if (p.lost_after < 0) return "lost_after must be >= 0";
-    if (!(p.max_speed >= 0)) return "max_speed must be >= 0";
+    if (!(p.max_speed >= 0 && p.max_speed <= 100)) return "max_speed must be 0..100 radii per frame";
     if (p.rescan_interval < 0) return "rescan_interval must be >= 0";
     if (!(p.min_appearance >= -1 && p.min_appearance <= 1)) return "min_appearance must be -1..1";
     if (!(p.min_rim_step >= 0 && p.min_rim_step <= 2)) return "min_rim_step must be 0..2";

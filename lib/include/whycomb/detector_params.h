@@ -7,6 +7,7 @@
 
 namespace whycomb {
 
+// Every number must be finite (validate() refuses NaN and infinities, whatever the field).
 struct DetectorParams {
     // Marker family and code length. Markers of another family are not detected.
     MarkerFamily family = MarkerFamily::WhyCode;
@@ -22,7 +23,7 @@ struct DetectorParams {
     // examines more noise blobs.
     int min_segment_pixels = 8;
     // Largest outer semi-axis considered, px. Bounds the work spent on large dark regions
-    // and rejects comb structures bigger than any marker. 0 = image size.
+    // and rejects comb structures bigger than any marker. 0 = image size; at most 10000.
     double max_radius = 0;
 
     // Area-ratio test: |N_ring / (expected_ratio * N_centre) - 1| must stay below this.
@@ -45,6 +46,7 @@ struct DetectorParams {
     double inner_d_max = 0;
     // Markers whose outer semi-major axis (the radius, unchanged by tilt) is below this are
     // rejected, px (paper: 10). Lower keeps smaller markers; higher rejects more small debris.
+    // 0..10000.
     double min_radius = 5.0;
 
     // Radial structure check (marker_profile.h): lowest fraction of core samples that must be
@@ -115,7 +117,7 @@ struct DetectorParams {
     // keeps its own label image (one byte per pixel).
     int threads = 0;
     // A tracked marker is first searched in a window of this many outer radii around its last
-    // position before the whole frame is scanned.
+    // position before the whole frame is scanned. 1..100.
     double local_window_radii = 3.0;
     // Pixel step of the full-frame scan for seeds. 0 = automatic from min_radius (the ring of
     // the smallest accepted marker is always hit). 1 scans every pixel.

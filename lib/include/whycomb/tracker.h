@@ -43,6 +43,7 @@ inline DetectorParams tracking_detector_params() {
     return d;
 }
 
+// Every number must be finite (validate() refuses NaN and infinities, whatever the field).
 struct TrackerParams {
     Method method = Method::WhyComb;
     DetectorParams detector = tracking_detector_params();
@@ -62,7 +63,7 @@ struct TrackerParams {
     int lost_after = 300;
     // Fastest plausible motion of a hidden marker, in marker radii per frame. A lost marker is
     // re-acquired only within the window grown by this much per frame since it was last seen,
-    // so look-alikes elsewhere on the comb are not taken for it. 0 = anywhere at once.
+    // so look-alikes elsewhere on the comb are not taken for it. 0 = anywhere at once; at most 100.
     double max_speed = 0.5;
     // A full-frame search every this many frames even while every marker is held, so a track
     // that started on a look-alike gives way to a marker that reads far better. 0 = never

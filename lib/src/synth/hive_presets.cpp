@@ -3,6 +3,8 @@
 #include "whycomb/necklace.h"
 #include "whycomb/synth_hive.h"
 
+#include <cmath>
+
 namespace whycomb::synth {
 
 const char* to_string(HivePreset preset) {
@@ -115,6 +117,12 @@ bool fraction(double v) {
 
 std::string validate(const HiveConfig& c) {
     const HiveScenario& s = c.scenario;
+    // NaN passes every `x < limit` test below, and an infinity some: refuse both first.
+    for (double v : {c.px_per_mm, c.marker_px, s.workers_per_100cm2, s.workers_above_queen, s.court_gap_mm,
+                     s.crawl_rate, s.crawl_miss_min_mm, s.crawl_miss_max_mm, s.crawl_stop_chance, s.queen_walking,
+                     s.no_queen, s.no_marker, s.fog_min, s.fog_max, s.fog_period, s.smudges_per_100cm2,
+                     s.vignetting, s.blur_sigma, s.defocus_sigma, s.noise_sigma})
+        if (!std::isfinite(v)) return "scenario and scale settings must be finite numbers";
     if (c.width < 64 || c.width > 8192 || c.height < 64 || c.height > 8192)
         return "width and height must be 64..8192";
     if (c.frames < 1) return "frames must be at least 1";
