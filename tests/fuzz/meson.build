@@ -8,11 +8,20 @@ fuzz_targets = {
   'tracker' : {'sources' : files('fuzz_tracker.cpp'), 'deps' : [whycomb_dep]},
   'truth_csv' : {'sources' : files('fuzz_truth_csv.cpp'), 'deps' : [whycomb_io_dep]},
 }
+fuzz_env = {}
+if gst_dep.found()
+  fuzz_targets += {'element' : {'sources' : files('fuzz_element.cpp'),
+                                'deps' : [gstwhycombmeta_dep, gstcheck_dep, gstvideo_dep]}}
+  fuzz_env = gst_test_env + {'GST_REGISTRY' : meson.current_build_dir() / 'registry-fuzz.bin'}
+endif
 foreach name, t : fuzz_targets
   replay = executable('fuzz_' + name + '_replay', t['sources'] + files('replay_main.cpp'),
     dependencies : t['deps'] + [threads_dep])
   test('fuzz_' + name + '_replay', replay,
-    args : [meson.current_source_dir() / 'regressions' / name], timeout : 300)
+    args : [meson.current_source_dir() / 'regressions' / name],
+    env : name == 'element' ? fuzz_env : {},
+    depends : name == 'element' ? [gstwhycomb] : [],
+    timeout : 300)
   if get_option('fuzzing')
     executable('fuzz_' + name, t['sources'],
       dependencies : t['deps'] + [threads_dep],

@@ -1,5 +1,7 @@
 # Tests of the whycomb element. The plugin is found through GST_PLUGIN_PATH (the build tree's gst/
-# directory) and each test keeps its own registry file in the build tree.
+# directory) and each test keeps its own registry file in the build tree. Tests in the suite
+# 'external' drive programs of the system (gst-launch-1.0, gst-inspect-1.0, python3), which
+# cannot load a plugin built with the sanitizers; tests/sanitize.sh runs all the others.
 gstcheck_dep = dependency('gstreamer-check-1.0', version : '>= 1.22')
 gstapp_dep = dependency('gstreamer-app-1.0', version : '>= 1.22')
 
@@ -26,12 +28,14 @@ make_frames = executable('make_frames', 'make_frames.cpp',
 test('gst-inspect', find_program('inspect_test.sh'),
   env : gst_test_env + {'GST_REGISTRY' : meson.current_build_dir() / 'registry-inspect.bin'},
   depends : [gstwhycomb],
+  suite : 'external',
   timeout : 60)
 
 test('gst-sidecar-interrupt', find_program('sidecar_interrupt_test.sh'),
   args : [make_frames],
   env : gst_test_env + {'GST_REGISTRY' : meson.current_build_dir() / 'registry-interrupt.bin'},
   depends : [gstwhycomb],
+  suite : 'external',
   timeout : 120)
 
 # PyGObject lives in the Debian Python, not necessarily in the python3 on PATH.
@@ -41,6 +45,7 @@ if system_python.found()
     args : [files('test_python.py'), make_frames],
     env : gst_test_env + {'GST_REGISTRY' : meson.current_build_dir() / 'registry-python.bin'},
     depends : [gstwhycomb],
+    suite : 'external',
     timeout : 180)
 endif
 
@@ -49,6 +54,7 @@ test('gst-cli-parity', find_program('cli_parity_test.sh'),
   args : [make_frames, whycomb_exe],
   env : gst_test_env + {'GST_REGISTRY' : meson.current_build_dir() / 'registry-parity.bin'},
   depends : [gstwhycomb],
+  suite : 'external',
   timeout : 120)
 
 # A plain C application against the public header and libgstwhycombmeta.

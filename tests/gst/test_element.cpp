@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -325,6 +326,55 @@ TEST_P(OverlayEachFormat, ChangesPixelsOnlyWhenOnAndCanBeToggledWhilePlaying) {
     EXPECT_EQ(run(false), 0u);
     EXPECT_GT(run(true), 200u);
 }
+
+// Frames at the edges of what caps allow: 1x1, one row, one column, odd sizes whose chroma
+// planes round up, with noise in them; and a marker cut by each border, tracked as it leaves,
+// with the overlay drawing its ellipse, trail and label across the border. Each frame passes
+// with its meta.
+class EdgeCasesEachFormat : public ::testing::TestWithParam<GstVideoFormat> {};
+
+TEST_P(EdgeCasesEachFormat, TinyAndOddSizedFramesPassWithTheirMeta) {
+    const int sizes[][2] = {{1, 1}, {2, 3}, {3, 2}, {1, 40}, {40, 1}, {7, 5}, {33, 17}, {61, 45}};
+    std::mt19937 rng(3);
+    for (const auto& size : sizes)
+        for (bool overlay : {false, true}) {
+            Harness h(GetParam(), size[0], size[1]);
+            g_object_set(h.element(), "overlay", overlay, nullptr);
+            for (int k = 0; k < 3; ++k) {
+                whycomb::Image8 img(size[0], size[1]);
+                for (auto& v : img.pixels) v = static_cast<std::uint8_t>(rng());
+                GstBuffer* out = h.push_pull(h.make(img));
+                ASSERT_NE(out, nullptr) << size[0] << "x" << size[1];
+                WhycombResult r;
+                EXPECT_TRUE(whycomb_buffer_get_result(out, &r)) << size[0] << "x" << size[1];
+                gst_buffer_unref(out);
+            }
+        }
+}
+
+TEST_P(EdgeCasesEachFormat, AMarkerLeavingThroughEachBorderIsDrawnAcrossIt) {
+    const double start[][2] = {{30, 80}, {kW - 31.0, 80}, {100, 30}, {100, kH - 31.0}};  // paper inside
+    const double step[][2] = {{-4, 0}, {4, 0}, {0, -4}, {0, 4}};
+    for (int side = 0; side < 4; ++side) {
+        Harness h(GetParam());
+        g_object_set(h.element(), "overlay", TRUE, "overlay-trail", 30u, nullptr);
+        int detected = 0;
+        for (int k = 0; k < 14; ++k) {
+            MarkerSpec m;
+            m.x = start[side][0] + k * step[side][0];
+            m.y = start[side][1] + k * step[side][1];
+            GstBuffer* out = h.push_pull(h.make(marker_frame(kW, kH, m)));
+            ASSERT_NE(out, nullptr);
+            WhycombResult r;
+            ASSERT_TRUE(whycomb_buffer_get_result(out, &r));
+            detected += r.n_markers > 0 && r.markers[0].state == WHYCOMB_STATE_DETECTED;
+            gst_buffer_unref(out);
+        }
+        EXPECT_GE(detected, 1) << "side " << side;  // whole in the first frame
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, EdgeCasesEachFormat, ::testing::ValuesIn(kFormats), format_name);
 
 TEST(Overlay, DrawsColourIntoTheChromaOfYuvFrames) {
     Harness h(GST_VIDEO_FORMAT_I420);

@@ -12,5 +12,6 @@ if aravis_dep.found()
     env : gst_test_env + {'GST_REGISTRY' : meson.current_build_dir() / 'registry-fakecam.bin'},
     depends : [gstwhycomb],
     is_parallel : false,
+    suite : 'external',  # gst-launch-1.0 (tests/gst/meson.build)
     timeout : 240)
 endif
