@@ -499,10 +499,21 @@ gboolean gst_whycomb_sink_event(GstBaseTransform* trans, GstEvent* event) {
 
 // ---- buffers ------------------------------------------------------------------------------------
 
+// A buffer's stream and running time, or GST_CLOCK_TIME_NONE outside a TIME segment: an appsrc
+// left at its default format sends BYTES segments, where the gst_segment_to_*() calls are
+// criticals.
+GstClockTime stream_time_of(const GstSegment* segment, GstClockTime pts) {
+    return segment->format == GST_FORMAT_TIME ? gst_segment_to_stream_time(segment, GST_FORMAT_TIME, pts)
+                                              : GST_CLOCK_TIME_NONE;
+}
+GstClockTime running_time_of(const GstSegment* segment, GstClockTime pts) {
+    return segment->format == GST_FORMAT_TIME ? gst_segment_to_running_time(segment, GST_FORMAT_TIME, pts)
+                                              : GST_CLOCK_TIME_NONE;
+}
+
 void gst_whycomb_before_transform(GstBaseTransform* trans, GstBuffer* buffer) {
     GstWhycomb* self = GST_WHYCOMB(trans);
-    const GstClockTime stream_time =
-        gst_segment_to_stream_time(&trans->segment, GST_FORMAT_TIME, GST_BUFFER_PTS(buffer));
+    const GstClockTime stream_time = stream_time_of(&trans->segment, GST_BUFFER_PTS(buffer));
     if (GST_CLOCK_TIME_IS_VALID(stream_time)) gst_object_sync_values(GST_OBJECT(self), stream_time);
     if (GST_BUFFER_IS_DISCONT(buffer) && state_of(self).frames > 0) request_reset(self, "discontinuity");
 }
@@ -556,8 +567,8 @@ void post_result_message(GstWhycomb* self, GstBuffer* buffer, const FrameResult&
     const GstClockTime pts = GST_BUFFER_PTS(buffer);
     GstStructure* s =
         gst_structure_new(WHYCOMB_MESSAGE_NAME, "timestamp", G_TYPE_UINT64, pts, "stream-time", G_TYPE_UINT64,
-                          gst_segment_to_stream_time(segment, GST_FORMAT_TIME, pts), "running-time",
-                          G_TYPE_UINT64, gst_segment_to_running_time(segment, GST_FORMAT_TIME, pts),
+                          stream_time_of(segment, pts), "running-time", G_TYPE_UINT64,
+                          running_time_of(segment, pts),
                           "duration", G_TYPE_UINT64, GST_BUFFER_DURATION(buffer), nullptr);
     wg::append_result_fields(s, r, info);
     gst_element_post_message(GST_ELEMENT(self), gst_message_new_element(GST_OBJECT(self), s));

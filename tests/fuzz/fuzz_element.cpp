@@ -5,7 +5,7 @@
 // GstVideoFilter does); flushes, new segments and
 // discontinuities; and any property set to any value its range allows between frames, as an
 // application may do while playing. Every push must return OK, every whole frame must carry
-// its meta, and nothing may crash, leak or read out of bounds. The plugin comes from
+// its meta, and nothing may crash, leak, read out of bounds or log a GLib critical. The plugin comes from
 // GST_PLUGIN_PATH, as in the element's tests.
 #include "fuzz_input.h"
 #include "fuzz_target.h"
@@ -75,6 +75,12 @@ void push(Stream& s, FuzzInput& in, gsize missing, bool discont) {
     gst_buffer_unref(out);
 }
 
+void push_segment(Stream& s, GstFormat format) {
+    GstSegment segment;
+    gst_segment_init(&segment, format);
+    gst_harness_push_event(s.h, gst_event_new_segment(&segment));
+}
+
 // Any writable property of the element (but the sidecar's file) to any value in its range.
 void set_property(Stream& s, FuzzInput& in) {
     guint n = 0;
@@ -112,6 +118,9 @@ void set_property(Stream& s, FuzzInput& in) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const bool initialised = [] {
         gst_init(nullptr, nullptr);
+        // A critical is a broken contract (a NULL where an object belongs, a time asked of a
+        // segment in another format): fatal, so the fuzzer reports it as a crash.
+        g_log_set_always_fatal(static_cast<GLogLevelFlags>(G_LOG_FATAL_MASK | G_LOG_LEVEL_CRITICAL));
         return true;
     }();
     (void)initialised;
@@ -123,16 +132,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             case kPush: push(s, in, 0, false); break;
             case kPushShort: push(s, in, 1 + in.take<std::uint8_t>(), false); break;
             case kCaps: set_caps(s, in); break;
-            case kFlush:
+            case kFlush:  // a flushing seek: a new segment follows, as the protocol asks
                 gst_harness_push_event(s.h, gst_event_new_flush_start());
                 gst_harness_push_event(s.h, gst_event_new_flush_stop(TRUE));
+                push_segment(s, GST_FORMAT_TIME);
                 break;
-            case kSegment: {
-                GstSegment segment;
-                gst_segment_init(&segment, GST_FORMAT_TIME);
-                gst_harness_push_event(s.h, gst_event_new_segment(&segment));
+            case kSegment:  // TIME, or BYTES as from an appsrc left at its default format
+                push_segment(s, in.take<std::uint8_t>() & 1 ? GST_FORMAT_BYTES : GST_FORMAT_TIME);
                 break;
-            }
             case kDiscont: push(s, in, 0, true); break;
             default: set_property(s, in); break;
         }

@@ -451,6 +451,39 @@ TEST(Messages, PostsAWhycombElementMessagePerFrameWhenAsked) {
     gst_message_unref(msg);
 }
 
+// An appsrc left at its default format sends a BYTES segment before raw frames. The frames are
+// tracked as in a TIME segment, with no GStreamer critical; a message has no stream or running
+// time then (GST_CLOCK_TIME_NONE), only the timestamp.
+TEST(Messages, ABytesSegmentGivesNoCriticalsAndNoSegmentTimes) {
+    static int criticals = 0;
+    criticals = 0;
+    const guint handler = g_log_set_handler(
+        "GStreamer", static_cast<GLogLevelFlags>(G_LOG_LEVEL_CRITICAL | G_LOG_LEVEL_WARNING),
+        [](const gchar*, GLogLevelFlags, const gchar* message, gpointer) {
+            ++criticals;
+            std::fprintf(stderr, "%s\n", message);
+        },
+        nullptr);
+    Harness h;
+    GstSegment bytes;
+    gst_segment_init(&bytes, GST_FORMAT_BYTES);
+    ASSERT_TRUE(gst_harness_push_event(h.raw(), gst_event_new_segment(&bytes)));
+    g_object_set(h.element(), "post-messages", TRUE, nullptr);
+    const WhycombResult r = h.process(marker_frame(kW, kH, MarkerSpec{}));
+    ASSERT_EQ(r.n_markers, 1u);
+    EXPECT_EQ(r.markers[0].state, WHYCOMB_STATE_DETECTED);
+    GstMessage* msg = find_message(h.bus(), GST_MESSAGE_ELEMENT, "whycomb");
+    ASSERT_NE(msg, nullptr);
+    guint64 stream_time = 0, running_time = 0;
+    EXPECT_TRUE(gst_structure_get_uint64(gst_message_get_structure(msg), "stream-time", &stream_time));
+    EXPECT_TRUE(gst_structure_get_uint64(gst_message_get_structure(msg), "running-time", &running_time));
+    EXPECT_EQ(stream_time, GST_CLOCK_TIME_NONE);
+    EXPECT_EQ(running_time, GST_CLOCK_TIME_NONE);
+    gst_message_unref(msg);
+    g_log_remove_handler("GStreamer", handler);
+    EXPECT_EQ(criticals, 0);
+}
+
 // ---- properties -------------------------------------------------------------------------------
 
 TEST(Properties, DefaultsAreTheLibraryDefaults) {
