@@ -3,6 +3,8 @@
 // the option.
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -66,11 +68,18 @@ public:
             throw std::invalid_argument("option --" + n + ": '" + it->second + "' is not a number");
         }
     }
-    long integer(const std::string& n, long def) const {
+    // A whole number within `lo`..`hi` (checked before any cast: a double beyond the target
+    // type, or NaN, would be undefined behaviour to convert).
+    long integer(const std::string& n, long def, double lo = -9.0e15, double hi = 9.0e15) const {
         const double v = num(n, static_cast<double>(def));
-        if (v != static_cast<double>(static_cast<long>(v)))
-            throw std::invalid_argument("option --" + n + ": expected an integer");
+        if (!(v >= lo && v <= hi))
+            throw std::invalid_argument("option --" + n + ": " + values_.at(n) + " is out of range");
+        if (v != std::floor(v)) throw std::invalid_argument("option --" + n + ": expected an integer");
         return static_cast<long>(v);
+    }
+    // The same for an int setting: the library checks its allowed range, this only that it fits.
+    int int_value(const std::string& n, int def) const {
+        return static_cast<int>(integer(n, def, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
     }
     bool flag(const std::string& n) const { return has(n); }
     const std::vector<std::string>& positional() const { return positional_; }

@@ -118,9 +118,9 @@ int cmd_filter_study(int argc, char** argv) {
     }
     const long n_markers = args.integer("markers", 3000);
     const long n_combs = args.integer("combs", 12);
-    const int bits = static_cast<int>(args.integer("bits", 2));
-    const int width = static_cast<int>(args.integer("width", 1600)), height = static_cast<int>(args.integer("height", 1200));
-    std::mt19937 rng(static_cast<std::uint32_t>(args.integer("seed", 7)));
+    const int bits = args.int_value("bits", 2);
+    const int width = args.int_value("width", 1600), height = args.int_value("height", 1200);
+    std::mt19937 rng(static_cast<std::uint32_t>(args.integer("seed", 7, 0, 4294967295.0)));
     std::uniform_real_distribution<double> u(0, 1);
     const bool quiet = args.flag("quiet");
     const DetectorParams defaults = [&] {

@@ -29,15 +29,15 @@ DetectorParams detector_params_from(const Args& a, const DetectorParams& base) {
     DetectorParams p = base;
     if (a.has("family") && !parse_family(a.str("family"), p.family))
         throw std::invalid_argument("option --family: expected whycode or whycon, got '" + a.str("family") + "'");
-    p.bits = static_cast<int>(a.integer("bits", p.bits));
-    p.min_hamming = static_cast<int>(a.integer("hamming", p.min_hamming));
-    p.max_markers = static_cast<int>(a.integer("max-markers", p.max_markers));
+    p.bits = a.int_value("bits", p.bits);
+    p.min_hamming = a.int_value("hamming", p.min_hamming);
+    p.max_markers = a.int_value("max-markers", p.max_markers);
     p.min_radius = a.num("min-radius", p.min_radius);
     p.max_radius = a.num("max-radius", p.max_radius);
     p.inner_d_min = a.num("inner-range-min", p.inner_d_min);
     p.inner_d_max = a.num("inner-range-max", p.inner_d_max);
-    p.threshold_attempts = static_cast<int>(a.integer("threshold-attempts", p.threshold_attempts));
-    p.threads = static_cast<int>(a.integer("threads", p.threads));
+    p.threshold_attempts = a.int_value("threshold-attempts", p.threshold_attempts);
+    p.threads = a.int_value("threads", p.threads);
     if (a.flag("no-filter")) p.inner_filter = false;
     const std::string err = validate(p);
     if (!err.empty()) throw std::invalid_argument(err);
@@ -57,13 +57,13 @@ TrackerParams tracker_params_from(const Args& args) {
     if (args.has("method") && !parse_method(args.str("method"), p.method))
         throw std::invalid_argument("option --method: expected whycode, convolution or whycomb, got '" +
                                     args.str("method") + "'");
-    p.target_id = static_cast<int>(args.integer("target-id", p.target_id));
-    p.max_markers = static_cast<int>(args.integer("markers", p.max_markers));
+    p.target_id = args.int_value("target-id", p.target_id);
+    p.max_markers = args.int_value("markers", p.max_markers);
     p.search_window = args.num("search-window", p.search_window);
     p.min_correlation = args.num("min-correlation", p.min_correlation);
-    p.lost_after = static_cast<int>(args.integer("lost-after", p.lost_after));
+    p.lost_after = args.int_value("lost-after", p.lost_after);
     p.max_speed = args.num("max-speed", p.max_speed);
-    p.rescan_interval = static_cast<int>(args.integer("rescan-interval", p.rescan_interval));
+    p.rescan_interval = args.int_value("rescan-interval", p.rescan_interval);
     p.min_appearance = args.num("min-appearance", p.min_appearance);
     p.min_rim_step = args.num("min-rim", p.min_rim_step);
     p.min_print_span = args.num("min-print-span", p.min_print_span);
