@@ -31,12 +31,10 @@ bool Sidecar::open(const std::string& path, std::string& error) {
 bool Sidecar::write(const FrameResult& r, const FrameInfo& info, std::string& error) {
     if (!out_.is_open()) return true;
     // The tracker numbers frames from its last reset (flush, seek); the file numbers the
-    // element's buffers, like the metadata. Copy-assignment reuses the vector's capacity.
-    row_ = r;
-    row_.frame = info.frame;
+    // element's buffers, like the metadata.
     const double pts = GST_CLOCK_TIME_IS_VALID(info.pts) ? static_cast<double>(info.pts) / GST_SECOND : NAN;
     errno = 0;
-    write_track_rows(out_, row_, pts);
+    write_track_rows(out_, r, info.frame, pts);
     return flush(error);
 }
 

@@ -27,7 +27,6 @@ public:
 private:
     std::ofstream out_;
     std::string path_;
-    FrameResult row_;  // the result renumbered with the element's frame count; reused
 };
 
 }  // namespace whycomb::gstreamer

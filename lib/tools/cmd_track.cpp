@@ -78,7 +78,7 @@ int cmd_track(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         const FrameResult& r = tracker.process(view);
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        write_track_rows(out, r, pts);
+        write_track_rows(out, r, static_cast<std::uint64_t>(n), pts);  // input order, across resets
         if (r.markers.empty()) ++states[static_cast<int>(TrackState::Lost)];
         else ++states[static_cast<int>(r.markers.front().state)];
         progress.update(++n);

@@ -48,4 +48,14 @@ truth="$work/seq/truth.csv"
 share=$(awk -F, 'NR > 1 && $2 != "" && $4 > 0 { n++; if ($4 >= 0.5) k++ } END { printf "%.1f %%", 100 * k / n }' "$truth")
 test "$(/usr/bin/python3 "$oracle" "$truth" --see 0.5 --hold 0 | tail -1 | cut -d, -f5)" = "$share"
 test "$(/usr/bin/python3 "$oracle" "$truth" --see 0 --hold always | tail -1)" = "0.00,always,0.00,100.00 %,100.0 %"
+# A size change restarts the tracker, not the CSV's frame count: frames of two sizes in one
+# directory are numbered 0, 1, 2, ... in input order.
+mkdir "$work/mixed"
+"$whycomb" synth --preset clean --frames 2 --width 320 --height 240 --seed 5 --quiet -o "$work/small"
+cp "$work/seq/00000.png" "$work/mixed/a.png"
+cp "$work/small/00000.png" "$work/mixed/b.png"
+cp "$work/seq/00001.png" "$work/mixed/c.png"
+"$whycomb" track --quiet "$work/mixed" --csv "$work/mixed.csv"
+test "$(cut -d, -f1 "$work/mixed.csv" | tr '\n' ' ')" = "frame 0 1 2 " ||
+    { echo "frame numbers across a size change: $(cut -d, -f1 "$work/mixed.csv" | tr '\n' ' ')" >&2; exit 1; }
 echo "synth -> track -> eval: ok"
