@@ -54,7 +54,6 @@ constexpr gboolean kDefaultOverlay = FALSE;
 constexpr guint kDefaultOverlayTrail = 30;
 constexpr guint kMaxOverlayTrail = 1000;
 constexpr gboolean kDefaultPostMessages = FALSE;
-constexpr double kMaxRadiusPx = 10000;
 
 const TrackerParams& library_defaults() {
     static const TrackerParams defaults{};
@@ -715,7 +714,7 @@ void install_properties(GObjectClass* gobject_class) {
             "Markers whose outer semi-major axis (the radius, unchanged by tilt) is below this are "
             "rejected, in px (paper: 10). Lower keeps smaller markers; higher rejects more small "
             "debris",
-            0, kMaxRadiusPx, d.detector.min_radius, kLive));
+            0, whycomb::kMaxRadiusPx, d.detector.min_radius, kLive));
     g_object_class_install_property(
         gobject_class, PROP_INNER_RANGE_MIN,
         g_param_spec_double(
@@ -796,7 +795,7 @@ void install_properties(GObjectClass* gobject_class) {
             "marker's radius rejects comb cells (twice the marker) before any other test and "
             "bounds the work spent on large dark regions; without it the tracker tells cells by "
             "the comb lattice around them",
-            0, kMaxRadiusPx, d.detector.max_radius, kLive));
+            0, whycomb::kMaxRadiusPx, d.detector.max_radius, kLive));
     g_object_class_install_property(
         gobject_class, PROP_THRESHOLD_ATTEMPTS,
         g_param_spec_int(

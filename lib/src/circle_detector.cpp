@@ -1240,8 +1240,7 @@ struct CircleDetector::Impl {
                 bool full_frame, int max_passes, bool split_rings, int marker_threshold) {
         for (const SearchHint& h : hints) {
             if (static_cast<int>(main.found.size()) >= p.max_markers) break;
-            if (!(h.x >= 0 && h.y >= 0 && h.x < main.W && h.y < main.H)) continue;
-            main.near(img, any, h, global_threshold);
+            main.near(img, any, h, global_threshold);  // checks the hint itself
         }
         const int missing = p.max_markers - static_cast<int>(main.found.size());
         if (missing > 0 && full_frame) full(img, any, missing, max_passes, split_rings, marker_threshold);
@@ -1280,9 +1279,6 @@ double required_purity(const DetectorParams& p, double semi_minor) {
     return std::min(cap, std::max(p.min_code_purity, 1.0 - p.code_purity_px / std::max(semi_minor, 1e-9)));
 }
 
-// Larger than any marker a camera frame can hold; bounds the search windows built from a radius.
-constexpr double kMaxRadiusPx = 10000;
-
 std::string validate(const DetectorParams& p) {
     // NaN passes every `x < limit` test below, and an infinity some: refuse both first.
     const std::pair<const char*, double> numbers[] = {
@@ -1318,13 +1314,14 @@ std::string validate(const DetectorParams& p) {
     if (p.min_hamming < 1 || p.min_hamming > p.bits) return "min_hamming must be 1..bits";
     if (p.max_markers < 1 || p.max_markers > 1024) return "max_markers must be 1..1024";
     if (p.min_segment_pixels < 1) return "min_segment_pixels must be >= 1";
-    if (p.max_radius < 0 || p.max_radius > kMaxRadiusPx) return "max_radius must be 0..10000 px (0: no limit)";
+    const std::string radius_range = "0.." + std::to_string(static_cast<int>(kMaxRadiusPx)) + " px";
+    if (p.max_radius < 0 || p.max_radius > kMaxRadiusPx) return "max_radius must be " + radius_range + " (0: no limit)";
     if (!(p.area_ratio_tolerance > 0)) return "area_ratio_tolerance must be > 0";
     if (p.concentricity_abs_px < 0 || p.concentricity_ratio < 0) return "concentricity tolerances must be >= 0";
     if (!(p.circularity_tolerance > 0)) return "circularity_tolerance must be > 0";
     if (p.inner_d_min < 0 || p.inner_d_max < 0 || (p.inner_d_max > 0 && p.inner_d_min > p.inner_d_max))
         return "inner range must satisfy 0 <= min <= max";
-    if (p.min_radius < 0 || p.min_radius > kMaxRadiusPx) return "min_radius must be 0..10000 px";
+    if (p.min_radius < 0 || p.min_radius > kMaxRadiusPx) return "min_radius must be " + radius_range;
     if (!(p.min_profile >= 0 && p.min_profile <= 1)) return "min_profile must be 0..1";
     if (p.code_residual_abs_px < 0 || p.code_residual_ratio < 0) return "code residual tolerances must be >= 0";
     if (p.edge_rms_abs < 0 || p.edge_rms_px < 0) return "edge roundness tolerances must be >= 0";

@@ -179,10 +179,7 @@ void write_png(const std::string& path, const Image8& img, double dpi) {
 
 // An integer option that must fit an int (the library checks the allowed range itself).
 int int_option(const Args& args, const std::string& name, int def) {
-    const long v = args.integer(name, def);
-    if (v < -1000000 || v > 1000000)
-        throw std::invalid_argument("--" + name + ": " + std::to_string(v) + " is out of range");
-    return static_cast<int>(v);
+    return static_cast<int>(args.integer(name, def, -1000000, 1000000));
 }
 
 void reject(const Args& args, const char* option, const std::string& why) {

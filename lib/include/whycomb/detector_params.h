@@ -7,6 +7,10 @@
 
 namespace whycomb {
 
+// Largest min_radius / max_radius accepted: larger than any marker a camera frame can hold; it
+// bounds the search windows built from a radius.
+constexpr double kMaxRadiusPx = 10000;
+
 // Every number must be finite (validate() refuses NaN and infinities, whatever the field).
 struct DetectorParams {
     // Marker family and code length. Markers of another family are not detected.
