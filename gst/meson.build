@@ -17,6 +17,8 @@ gstwhycomb = shared_module('gstwhycomb',
   'luma.cpp',
   'overlay.cpp',
   'sidecar.cpp',
+  'metaenc.cpp',
+  'metadec.cpp',
   dependencies : [whycomb_dep, whycomb_io_dep, opencv_dep, gst_dep, gstbase_dep, gstvideo_dep, gstwhycombmeta_dep],
   cpp_args : [
     '-DPACKAGE="whycomb"',

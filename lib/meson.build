@@ -22,6 +22,7 @@ whycomb_sources = files(
 )
 subdir('src/synth')   # appends the synthetic comb and hive renderer
 subdir('src/eval')    # appends the evaluation metrics
+subdir('src/record')  # appends the recorded form of a result (KLV, JSON)
 
 libwhycomb = static_library('whycomb', whycomb_sources,
   include_directories : whycomb_inc,

@@ -47,6 +47,13 @@ if system_python.found()
     depends : [gstwhycomb],
     suite : 'external',
     timeout : 180)
+  # Recording the result as a timed metadata stream (TS, MKV, MP4) and reading it back.
+  test('gst-recording', system_python,
+    args : [files('test_recording.py'), make_frames],
+    env : gst_test_env + {'GST_REGISTRY' : meson.current_build_dir() / 'registry-recording.bin'},
+    depends : [gstwhycomb],
+    suite : 'external',
+    timeout : 180)
 endif
 
 # The issue's "done when": the PNG pipeline tracks as `whycomb track` does on the same frames.
