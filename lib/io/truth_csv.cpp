@@ -84,6 +84,8 @@ GroundTruth parse_truth_csv(std::istream& in, const std::string& name) {
                      std::to_string(header.size()));
         const double frame = number(f[static_cast<std::size_t>(col_frame)], "frame", err);
         if (frame != std::floor(frame) || frame < 0) err.fail("frame must be a non-negative integer");
+        // Checked before the conversion, which is undefined beyond long's range.
+        if (frame > 1e15) err.fail("frame " + f[static_cast<std::size_t>(col_frame)] + " is too large");
         const long n = static_cast<long>(frame);
         if (!truth.frames.empty() && n != truth.frames.back() + 1)
             err.fail("frame " + std::to_string(n) + " follows frame " + std::to_string(truth.frames.back()) +

@@ -61,6 +61,9 @@ TEST(EvalTruthCsv, ErrorsNameTheFileTheLineAndTheProblem) {
     EXPECT_NE(error_of("frame,x,y,visible\n0,1,2\n").find("truth.csv:2: row has 3 fields"),
               std::string::npos);
     EXPECT_EQ(error_of("frame,x,y,visible\n"), "truth.csv: no frames after the header");
+    // Found by the fuzzer: converted to long, undefined behaviour, before it was refused.
+    EXPECT_EQ(error_of("frame,x,y,visible\n7777777777777777777777777777,1,2,1\n"),
+              "truth.csv:2: frame 7777777777777777777777777777 is too large");
 }
 
 TEST(EvalTruthCsv, MissingFileIsNamed) {
