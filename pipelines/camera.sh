@@ -1,12 +1,16 @@
 #!/bin/bash
-# Records a GigE Vision (or USB3 Vision) camera through whycomb: annotated H.264 video + CSV.
+# Records a GigE Vision (or USB3 Vision) camera through whycomb: annotated H.264 video with the
+# result embedded as a timed metadata stream, and a CSV beside it.
 set -euo pipefail
 
 usage() {
     cat <<USAGE
 usage: $(basename "$0") [-c CAMERA] [-o VIDEO] [-t CSV] [-n FRAMES] [-f FPS] [-- WHYCOMB_PROPERTY=VALUE ...]
 
-  aravissrc -> whycomb (overlay, sidecar CSV) -> x264enc -> VIDEO
+  aravissrc -> whycomb (overlay, sidecar CSV) -> tee -> x264enc ----------> VIDEO
+                                                    -> whycombmetaenc --/
+  The result is embedded in VIDEO: KLV in .ts, a JSON text track in .mkv and .mp4
+  (pipelines/extract.sh reads it back into a CSV).
 
   -c CAMERA   aravissrc camera-name: an IP address (best for GigE: 192.168.1.20) or a device id;
               default: the first camera Aravis finds
@@ -37,7 +41,7 @@ shift $((OPTIND - 1))
 
 # shellcheck source=pipelines/common.sh
 source "$(dirname "$0")/common.sh"
-need_element aravissrc whycomb x264enc
+need_element aravissrc whycomb whycombmetaenc x264enc
 csv=${csv:-${out%.*}.csv}
 mux=$(muxer_for "$out")
 
@@ -48,6 +52,8 @@ src=(aravissrc)
 
 echo "recording to $out and $csv (Ctrl-C to stop)"
 gst-launch-1.0 -e "${src[@]}" ! video/x-raw,format=GRAY8 ! \
-    whycomb overlay=true location="$csv" "$@" ! queue ! videoconvert ! \
-    x264enc tune=zerolatency speed-preset=veryfast ! h264parse ! "$mux" ! filesink location="$out"
+    whycomb overlay=true location="$csv" "$@" ! tee name=t \
+    t. ! queue ! videoconvert ! x264enc tune=zerolatency speed-preset=veryfast ! h264parse ! \
+    "$mux" name=m ! filesink location="$out" \
+    t. ! whycombmetaenc ! queue max-size-buffers=0 max-size-bytes=0 max-size-time=0 ! m.
 summarise_csv "$csv"

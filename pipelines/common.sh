@@ -34,6 +34,17 @@ muxer_for() {
     esac
 }
 
+# The demuxer and the caps of the embedded result stream of a recording, by file name: KLV in
+# MPEG-TS, a JSON text track in Matroska and MP4 (docs/recording.md).
+demuxer_for() {
+    case "$1" in
+    *.mkv) echo "matroskademux text/x-raw" ;;
+    *.ts) echo "tsdemux meta/x-klv" ;;
+    *.mp4 | *.mov) echo "qtdemux text/x-raw" ;;
+    *) die "recording '$1': use .mp4, .mkv or .ts" ;;
+    esac
+}
+
 # Frames per state, and the mean speed (px/frame) over consecutive positioned frames.
 summarise_csv() {
     awk -F, '

@@ -14,7 +14,9 @@ usage: $(basename "$0") [FRAMES]
 Renders FRAMES frames (default 150) of the "occluded" preset and writes
   out/demo/frames/%05d.png, out/demo/frames/truth.csv   the synthetic sequence and its truth
   out/demo/track.csv                                    the element's sidecar CSV
-  out/demo/annotated.mp4                                the video with the overlay
+  out/demo/annotated.mp4                                the video with the overlay and the
+                                                        result as a JSON text track
+  out/demo/embedded.csv                                 that track read back
 Build directory: \$WHYCOMB_BUILD (default build/). Missing Debian packages (tests/deps.sh) are
 installed with apt-get, as root or with sudo.
 USAGE
@@ -42,9 +44,11 @@ mkdir -p "$out"
 "$build/lib/whycomb" synth --preset occluded --frames "$frames" -o "$out/frames"
 
 # ---- track --------------------------------------------------------------------------------------
+# The tee's second branch records each frame's result in the MP4 as a JSON text track.
 gst-launch-1.0 -e multifilesrc location="$out/frames/%05d.png" caps=image/png,framerate=10/1 ! pngdec ! \
-    videoconvert ! video/x-raw,format=GRAY8 ! whycomb overlay=true location="$out/track.csv" ! \
-    videoconvert ! x264enc ! mp4mux ! filesink location="$out/annotated.mp4"
+    videoconvert ! video/x-raw,format=GRAY8 ! whycomb overlay=true location="$out/track.csv" ! tee name=t \
+    t. ! queue ! videoconvert ! x264enc ! mp4mux name=m ! filesink location="$out/annotated.mp4" \
+    t. ! whycombmetaenc ! queue max-size-buffers=0 max-size-bytes=0 max-size-time=0 ! m.
 
 # ---- summary ------------------------------------------------------------------------------------
 # shellcheck source=pipelines/common.sh
@@ -61,4 +65,12 @@ awk -F, '
         if (n > 0) printf "position error: mean %.2f px, worst %.2f px over %d frames", s / n, worst, n
         printf "; positions reported with the marker mostly hidden: %d\n", hidden
     }' "$out/frames/truth.csv" "$out/track.csv"
+# The result embedded in the video, read back: the same rows as the sidecar.
+"$repo/pipelines/extract.sh" "$out/annotated.mp4" -o "$out/embedded.csv" >/dev/null
+if cmp -s "$out/embedded.csv" "$out/track.csv"; then
+    echo "embedded result track: $(($(wc -l <"$out/embedded.csv") - 1)) records, identical to track.csv"
+else
+    echo "embedded result track differs from track.csv: see $out/embedded.csv" >&2
+    exit 1
+fi
 echo "annotated video: $out/annotated.mp4, CSV: $out/track.csv"

@@ -7,6 +7,7 @@ endif
 fuzz_targets = {
   'tracker' : {'sources' : files('fuzz_tracker.cpp'), 'deps' : [whycomb_dep]},
   'truth_csv' : {'sources' : files('fuzz_truth_csv.cpp'), 'deps' : [whycomb_io_dep]},
+  'record' : {'sources' : files('fuzz_record.cpp'), 'deps' : [whycomb_dep]},
 }
 fuzz_env = {}
 if gst_dep.found()

@@ -15,7 +15,7 @@ test_frames_lib = static_library('whycomb_test_frames', 'frames.cpp',
   dependencies : [whycomb_dep, gstvideo_dep])
 test_frames_dep = declare_dependency(link_with : test_frames_lib, dependencies : [whycomb_dep, gstvideo_dep])
 
-gst_element_tests = executable('gst_element_tests', 'test_element.cpp', 'test_pipeline.cpp',
+gst_element_tests = executable('gst_element_tests', 'test_element.cpp', 'test_pipeline.cpp', 'test_record_elements.cpp',
   dependencies : [test_frames_dep, gstwhycombmeta_dep, gstcheck_dep, gstapp_dep, gtest_dep, threads_dep])
 test('gst-element', gst_element_tests,
   env : gst_test_env + {'GST_REGISTRY' : meson.current_build_dir() / 'registry-element.bin'},

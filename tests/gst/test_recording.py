@@ -25,10 +25,14 @@ from gi.repository import Gst  # noqa: E402
 
 FRAMES = 40
 CONTAINERS = [
-    # extension, muxer, demuxer, caps of the record stream out of the demuxer
-    ("ts", "mpegtsmux", "tsdemux", "meta/x-klv"),
-    ("mkv", "matroskamux", "matroskademux", "text/x-raw"),
-    ("mp4", "mp4mux", "qtdemux", "text/x-raw"),
+    # name, muxer, demuxer, caps of the record stream out of the demuxer, encoder settings
+    ("ts", "mpegtsmux", "tsdemux", "meta/x-klv", ""),
+    ("mkv", "matroskamux", "matroskademux", "text/x-raw", ""),
+    ("mp4", "mp4mux", "qtdemux", "text/x-raw", "bframes=0"),
+    # With B-frames, MP4's video track starts later by the encoder's reorder delay (qtdemux
+    # gives frame 0 at 0.2 s): the records keep their frames' times, so they sit a constant
+    # offset before the video, of at most three frames.
+    ("mp4-bframes", "mp4mux", "qtdemux", "text/x-raw", "bframes=2"),
 ]
 
 failures = []
@@ -40,7 +44,7 @@ def check(cond, what):
         print("FAIL:", what)
 
 
-def run_to_eos(desc, timeout_s=60):
+def run_to_eos(desc, timeout_s=30):
     """Runs a pipeline to EOS; returns (pipeline, error text or None)."""
     pipeline = Gst.parse_launch(desc)
     bus = pipeline.get_bus()
@@ -72,13 +76,16 @@ def buffer_text(buf):
         buf.unmap(info)
 
 
-def record(frames, path, mux, side_csv):
+def record(frames, path, mux, encoder, side_csv):
+    # x264enc at its defaults holds dozens of frames (lookahead) before it gives one out, and the
+    # muxer waits for video: the record queue must not be bounded by time (a queue's default
+    # second is 10 records here), or the tee stalls and the pipeline hangs.
     desc = (
         "multifilesrc location=%s/%%05d.png caps=image/png,framerate=10/1 ! pngdec ! videoconvert ! "
         "video/x-raw,format=GRAY8 ! whycomb location=%s ! tee name=t "
-        "t. ! queue ! videoconvert ! x264enc speed-preset=ultrafast ! h264parse ! %s name=m ! "
+        "t. ! queue ! videoconvert ! x264enc %s ! h264parse ! %s name=m ! "
         "filesink location=%s "
-        "t. ! queue ! whycombmetaenc ! queue ! m." % (frames, side_csv, mux, path)
+        "t. ! whycombmetaenc ! queue max-size-buffers=0 max-size-bytes=0 max-size-time=0 ! m." % (frames, side_csv, encoder, mux, path)
     )
     pipeline, error = run_to_eos(desc)
     pipeline.set_state(Gst.State.NULL)
@@ -104,28 +111,33 @@ def read_back(path, demux, caps):
     return text, row_pts, sorted(b.pts for b in video)
 
 
-def check_container(frames, work, ext, mux, demux, caps):
-    path = os.path.join(work, "rec." + ext)
-    side = os.path.join(work, "side-%s.csv" % ext)
-    error = record(frames, path, mux, side)
-    check(error is None, "%s: the recording pipeline failed: %s" % (ext, error))
+def check_container(frames, work, name, mux, demux, caps, encoder):
+    ext = name.split("-")[0]
+    path = os.path.join(work, "%s.%s" % (name, ext))
+    side = os.path.join(work, "side-%s.csv" % name)
+    error = record(frames, path, mux, encoder, side)
+    check(error is None, "%s: the recording pipeline failed: %s" % (name, error))
     if error is not None:
         return
     text, row_pts, video_pts = read_back(path, demux, caps)
     with open(side) as f:
         sidecar = f.read()
-    check(text == sidecar, "%s: the CSV read back differs from the sidecar:\n%s\n---\n%s" % (ext, text[:400], sidecar[:400]))
+    check(text == sidecar, "%s: the CSV read back differs from the sidecar:\n%s\n---\n%s" % (name, text[:400], sidecar[:400]))
     rows = text.splitlines()[1:]
-    check(len(rows) == FRAMES, "%s: %d records read back, %d frames recorded" % (ext, len(rows), FRAMES))
-    check(len(video_pts) == FRAMES, "%s: %d video frames in the file" % (ext, len(video_pts)))
-    check(len(row_pts) == len(rows), "%s: %d record buffers for %d rows" % (ext, len(row_pts), len(rows)))
+    check(len(rows) == FRAMES, "%s: %d records read back, %d frames recorded" % (name, len(rows), FRAMES))
+    check(len(video_pts) == FRAMES, "%s: %d video frames in the file" % (name, len(video_pts)))
+    check(len(row_pts) == len(rows), "%s: %d record buffers for %d rows" % (name, len(row_pts), len(rows)))
     # Each record sits at its frame's time in the file (the muxer may shift both alike: TS
     # starts at 0.325 s here), within the 90 kHz clock of MPEG-TS.
     n = min(len(row_pts), len(video_pts))
-    worst = max((abs(row_pts[i] - video_pts[i]) for i in range(n)), default=None)
-    check(worst is not None and worst <= Gst.MSECOND // 2,
-          "%s: records are timed up to %s ns away from their frames" % (ext, worst))
-    print("%s: %d records back, identical to the sidecar; timing within %d ns of the video" % (ext, len(rows), worst or 0))
+    if n == 0:
+        return
+    offset = video_pts[0] - row_pts[0] if name == "mp4-bframes" else 0
+    check(0 <= offset <= 3 * Gst.SECOND // 10, "%s: the video starts %d ns after the records" % (name, offset))
+    worst = max(abs(row_pts[i] + offset - video_pts[i]) for i in range(n))
+    check(worst <= Gst.MSECOND // 2, "%s: records are timed up to %s ns away from their frames" % (name, worst))
+    print("%s: %d records back, identical to the sidecar; each at its frame's time%s within %d ns"
+          % (name, len(rows), " + %.3f s" % (offset / Gst.SECOND) if offset else "", worst))
 
 
 def check_killed_ts(frames, work):
@@ -138,7 +150,7 @@ def check_killed_ts(frames, work):
         "identity", "sync=true", "!", "whycomb", "location=" + side, "!", "tee", "name=t",
         "t.", "!", "queue", "!", "videoconvert", "!", "x264enc", "tune=zerolatency", "speed-preset=ultrafast", "!",
         "h264parse", "!", "mpegtsmux", "name=m", "!", "filesink", "location=" + path,
-        "t.", "!", "queue", "!", "whycombmetaenc", "!", "queue", "!", "m.",
+        "t.", "!", "whycombmetaenc", "!", "queue", "max-size-buffers=0", "max-size-bytes=0", "max-size-time=0", "!", "m.",
     ]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     deadline = time.time() + 30
@@ -167,8 +179,8 @@ def main():
         frames = os.path.join(work, "frames")
         os.mkdir(frames)
         subprocess.run([make_frames, frames, str(FRAMES)], check=True, stdout=subprocess.DEVNULL)
-        for ext, mux, demux, caps in CONTAINERS:
-            check_container(frames, work, ext, mux, demux, caps)
+        for container in CONTAINERS:
+            check_container(frames, work, *container)
         check_killed_ts(frames, work)
     if failures:
         print("%d failure(s)" % len(failures))
