@@ -5,7 +5,8 @@
                                      -> whycombmetaenc ! MUX          (KLV in .ts, JSON in .mkv/.mp4)
     filesrc ! DEMUX -> whycombmetadec -> CSV
 
-The CSV read back must be the sidecar's, byte for byte; there must be one record per video frame,
+The CSV read back must be the sidecar's, byte for byte, and so must the rows printed from the
+records that pipelines/read_record.py (plain Python, no plugin) parses; there must be one record per video frame,
 each timed like its frame in the file; and a TS recording killed with SIGKILL must still read
 back into whole rows that match the sidecar.
 
@@ -22,6 +23,9 @@ import gi
 
 gi.require_version("Gst", "1.0")
 from gi.repository import Gst  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "pipelines"))
+import read_record  # noqa: E402
 
 FRAMES = 40
 CONTAINERS = [
@@ -124,6 +128,8 @@ def check_container(frames, work, name, mux, demux, caps, encoder):
         sidecar = f.read()
     check(text == sidecar, "%s: the CSV read back differs from the sidecar:\n%s\n---\n%s" % (name, text[:400], sidecar[:400]))
     rows = text.splitlines()[1:]
+    parsed = [row for rec in read_record.records(path) for row in read_record.csv_rows(rec)]
+    check(parsed == sidecar.splitlines()[1:], "%s: read_record.py parses other rows than the sidecar's" % name)
     check(len(rows) == FRAMES, "%s: %d records read back, %d frames recorded" % (name, len(rows), FRAMES))
     check(len(video_pts) == FRAMES, "%s: %d video frames in the file" % (name, len(video_pts)))
     check(len(row_pts) == len(rows), "%s: %d record buffers for %d rows" % (name, len(row_pts), len(rows)))
@@ -136,7 +142,7 @@ def check_container(frames, work, name, mux, demux, caps, encoder):
     check(0 <= offset <= 3 * Gst.SECOND // 10, "%s: the video starts %d ns after the records" % (name, offset))
     worst = max(abs(row_pts[i] + offset - video_pts[i]) for i in range(n))
     check(worst <= Gst.MSECOND // 2, "%s: records are timed up to %s ns away from their frames" % (name, worst))
-    print("%s: %d records back, identical to the sidecar; each at its frame's time%s within %d ns"
+    print("%s: %d records back (whycombmetadec and read_record.py), identical to the sidecar; each at its frame's time%s within %d ns"
           % (name, len(rows), " + %.3f s" % (offset / Gst.SECOND) if offset else "", worst))
 
 
