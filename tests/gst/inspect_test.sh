@@ -1,6 +1,6 @@
 #!/bin/bash
 # gst-inspect-1.0 finds the plugin and prints the element's documentation: class, pads, every
-# property with its blurb, the enum nicks.
+# property with its blurb, the enum nicks; and the class and pads of the recording pair.
 set -euo pipefail
 
 # A fresh registry: the scan itself is under test (a stale one may remember removed files).
@@ -24,6 +24,20 @@ for want in "Filter/Analyzer/Video" "WhyComb marker tracker" "WhycombMeta" \
         echo "gst-inspect-1.0 whycomb: missing \"$want\"" >&2
         missing=$((missing + 1))
     fi
+done
+# The recording pair: class and the caps that pick the muxer and demuxer pads.
+for element in whycombmetaenc whycombmetadec; do
+    info=$(gst-inspect-1.0 "$element") || { echo "gst-inspect-1.0 $element failed" >&2; missing=$((missing + 1)); continue; }
+    case $element in
+    whycombmetaenc) wants=("Encoder/Metadata" "WhycombMeta" "video/x-raw" "meta/x-klv" "parsed: true" "text/x-raw" "utf8") ;;
+    whycombmetadec) wants=("Decoder/Metadata" "meta/x-klv" "pango-markup" "utf8" "text/csv") ;;
+    esac
+    for want in "${wants[@]}"; do
+        if ! grep -qF -- "$want" <<<"$info"; then
+            echo "gst-inspect-1.0 $element: missing \"$want\"" >&2
+            missing=$((missing + 1))
+        fi
+    done
 done
 # The plugin did not fail to load. (GStreamer scans GST_PLUGIN_PATH recursively, so in the build
 # tree it also tries the metadata library in gst/metalib/, which is not a plugin and is listed as
