@@ -15,3 +15,12 @@ if aravis_dep.found()
     suite : 'external',  # gst-launch-1.0 (tests/gst/meson.build)
     timeout : 240)
 endif
+
+# Camera nodes streaming to a central recorder over SRT on 127.0.0.1 (pipelines/node.sh and
+# pipelines/recorder.sh): the result arrives embedded as KLV and reads back from the stored file.
+test('camera-node-stream', find_program('stream_test.sh'),
+  args : [make_frames],
+  env : gst_test_env + {'GST_REGISTRY' : meson.current_build_dir() / 'registry-stream.bin'},
+  depends : [gstwhycomb],
+  suite : 'external',  # gst-launch-1.0 (tests/gst/meson.build)
+  timeout : 180)
