@@ -121,6 +121,19 @@ int main(int argc, char** argv) {
 
     cv::setNumThreads(1);  // every detector on one thread
     std::printf("| %dx%d, one thread | found | centre error dx, dy [px] | ms per frame |\n|---|---|---|---|\n", w, h);
+    {
+        // The floor of any full-frame search: reading every pixel once.
+        const Image8 frame = finish(comb.canvas);
+        volatile std::uint64_t sink = 0;
+        const double ms = median_ms(
+            [&] {
+                std::uint64_t sum = 0;
+                for (const std::uint8_t p : frame.pixels) sum += p;
+                sink = sink + sum;
+            },
+            5 * runs);
+        std::printf("| reading every pixel once (a sum: the memory floor of a full-frame search) | | | %.3f |\n", ms);
+    }
     for (const double size : {22.0, 44.0}) {
         // WhyCode: outer black ring of diameter `size`, on its paper disc.
         Canvas c = comb.canvas;
