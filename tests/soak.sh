@@ -6,7 +6,9 @@
 # every INTERVAL seconds. Fails when the memory after the first tenth of the run has grown by
 # more than 8 MiB by the end (a leak of a few hundred bytes a frame shows within minutes), or
 # when the sidecar CSV lacks rows. Not part of CI (it runs for minutes); docs/element.md has a
-# run's numbers.
+# run's numbers. With SOAK_RECORD=1 the frames go on through the recording pair,
+#   ... ! whycombmetaenc ! whycombmetadec ! filesink location=decoded.csv
+# and the CSV decoded from the KLV records must equal the sidecar at the end.
 # Usage: tests/soak.sh [MINUTES] [WIDTHxHEIGHT] [INTERVAL]   (defaults: 5, 1600x1200, 10)
 # Build directory: $WHYCOMB_BUILD (default build/); outputs in out/soak/.
 set -euo pipefail
@@ -30,8 +32,10 @@ gst-launch-1.0 -q multifilesrc location="$work/png/%05d.png" caps=image/png,fram
     videoconvert ! video/x-raw,format=GRAY8 ! multifilesink location="$work/raw/%05d.raw"
 
 caps="video/x-raw,format=GRAY8,width=$width,height=$height,framerate=30/1"
+sink=(fakesink sync=false)
+[ "${SOAK_RECORD:-0}" = 1 ] && sink=(whycombmetaenc ! whycombmetadec ! filesink "location=$work/decoded.csv")
 gst-launch-1.0 -e multifilesrc location="$work/raw/%05d.raw" loop=true caps="$caps" ! \
-    whycomb overlay=true location="$work/track.csv" ! fakesink sync=false >"$work/gst.log" 2>&1 &
+    whycomb overlay=true location="$work/track.csv" ! "${sink[@]}" >"$work/gst.log" 2>&1 &
 pid=$!
 trap 'kill -INT $pid 2>/dev/null || true' EXIT
 
@@ -66,4 +70,8 @@ growth=$(( (final_rss - ${warm_rss:-$final_rss}) / 1024 ))
 echo "soak: $frames frames of ${width}x${height} in $minutes min; resident memory $((${warm_rss:-0} / 1024)) MiB after the first tenth, $((final_rss / 1024)) MiB at the end (+$growth MiB)"
 [ "$frames" -gt 0 ] || { echo "soak: no rows in the sidecar"; exit 1; }
 [ "$growth" -le 8 ] || { echo "soak: memory grew by $growth MiB"; exit 1; }
+if [ "${SOAK_RECORD:-0}" = 1 ]; then
+    cmp -s "$work/decoded.csv" "$work/track.csv" || { echo "soak: the rows decoded from the records differ from the sidecar"; exit 1; }
+    echo "soak: the $frames rows decoded from the KLV records equal the sidecar"
+fi
 echo "soak: passed"

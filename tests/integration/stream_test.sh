@@ -25,7 +25,13 @@ ports=("$base" "$((base + 1))")
 
 timeout 90 "$repo/pipelines/recorder.sh" -o "$work/rec" "${ports[@]}" >"$work/recorder.log" 2>&1 &
 rec_pid=$!
-sleep 1.5  # the listeners are up well before this
+# The listeners are bound once gst-launch reports PLAYING (a loaded machine may take seconds).
+for _ in $(seq 200); do
+    grep -q 'Setting pipeline to PLAYING' "$work/recorder.log" 2>/dev/null && break
+    kill -0 "$rec_pid" 2>/dev/null || { echo "the recorder did not start:"; cat "$work/recorder.log"; exit 1; }
+    sleep 0.1
+done
+grep -q 'Setting pipeline to PLAYING' "$work/recorder.log" || { echo "the recorder is not up after 20 s"; exit 1; }
 
 failed=0
 node_pids=()
