@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the fuzz targets of tests/fuzz (the tracker and detector, truth.csv and the metrics,
 # the recorded result stream (KLV and JSON),
-# the element under GstHarness) with clang, libFuzzer, AddressSanitizer and
+# the element and whycombmetadec under GstHarness) with clang, libFuzzer, AddressSanitizer and
 # UndefinedBehaviorSanitizer, and fuzzes each from its seeds for a while. A crash, an
 # out-of-bounds access, undefined behaviour, a leak, an input that runs over 10 s or needs over
 # 2 GiB fails the run; libFuzzer leaves the input as crash-*/timeout-*/oom-* in the target's work
@@ -22,7 +22,7 @@ if [ ! -f "$dir/build.ninja" ]; then
         -Dbenchmarks=false -Dfuzzing=true -Db_sanitize=address,undefined -Db_lundef=false \
         -Dcpp_args=-fsanitize=fuzzer-no-link -Dc_args=-fsanitize=fuzzer-no-link
 fi
-targets=(tracker truth_csv record element)
+targets=(tracker truth_csv record element metadec)
 build=(gst/libgstwhycomb.so)
 for t in "${targets[@]}"; do build+=("tests/fuzz/fuzz_$t" "tests/fuzz/fuzz_${t}_replay"); done
 ninja -C "$dir" -j "$(nproc)" "${build[@]}"

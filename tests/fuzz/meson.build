@@ -10,9 +10,12 @@ fuzz_targets = {
   'record' : {'sources' : files('fuzz_record.cpp'), 'deps' : [whycomb_dep]},
 }
 fuzz_env = {}
+gst_targets = ['element', 'metadec']  # the plugin under GstHarness
 if gst_dep.found()
   fuzz_targets += {'element' : {'sources' : files('fuzz_element.cpp'),
                                 'deps' : [gstwhycombmeta_dep, gstcheck_dep, gstvideo_dep]}}
+  fuzz_targets += {'metadec' : {'sources' : files('fuzz_metadec.cpp'),
+                                'deps' : [whycomb_io_dep, gstcheck_dep]}}
   fuzz_env = gst_test_env + {'GST_REGISTRY' : meson.current_build_dir() / 'registry-fuzz.bin'}
 endif
 foreach name, t : fuzz_targets
@@ -20,8 +23,8 @@ foreach name, t : fuzz_targets
     dependencies : t['deps'] + [threads_dep])
   test('fuzz_' + name + '_replay', replay,
     args : [meson.current_source_dir() / 'regressions' / name],
-    env : name == 'element' ? fuzz_env : {},
-    depends : name == 'element' ? [gstwhycomb] : [],
+    env : name in gst_targets ? fuzz_env : {},
+    depends : name in gst_targets ? [gstwhycomb] : [],
     timeout : 300)
   if get_option('fuzzing')
     executable('fuzz_' + name, t['sources'],
