@@ -7,6 +7,7 @@
 // application may do while playing. Every push must return OK, every whole frame must carry
 // its meta, and nothing may crash, leak, read out of bounds or log a GLib critical. The plugin comes from
 // GST_PLUGIN_PATH, as in the element's tests.
+#include "fuzz_gst.h"
 #include "fuzz_input.h"
 #include "fuzz_target.h"
 
@@ -116,14 +117,7 @@ void set_property(Stream& s, FuzzInput& in) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static const bool initialised = [] {
-        gst_init(nullptr, nullptr);
-        // A critical is a broken contract (a NULL where an object belongs, a time asked of a
-        // segment in another format): fatal, so the fuzzer reports it as a crash.
-        g_log_set_always_fatal(static_cast<GLogLevelFlags>(G_LOG_FATAL_MASK | G_LOG_LEVEL_CRITICAL));
-        return true;
-    }();
-    (void)initialised;
+    whycomb::fuzz::init_gstreamer_once();
     FuzzInput in(data, size);
     Stream s{gst_harness_new("whycomb"), {}};
     set_caps(s, in);

@@ -3,6 +3,7 @@
 // bytes, records cut short or run together, flushes. Every push must return OK; what comes out
 // is the CSV header once, then rows of nine fields; a whole record pushed alone gives exactly
 // its rows; nothing may crash, leak, read out of bounds or log a GLib critical.
+#include "fuzz_gst.h"
 #include "fuzz_input.h"
 #include "fuzz_target.h"
 
@@ -136,12 +137,7 @@ void check_csv(const std::string& text) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static const bool initialised = [] {
-        gst_init(nullptr, nullptr);
-        g_log_set_always_fatal(static_cast<GLogLevelFlags>(G_LOG_FATAL_MASK | G_LOG_LEVEL_CRITICAL));
-        return true;
-    }();
-    (void)initialised;
+    whycomb::fuzz::init_gstreamer_once();
     FuzzInput in(data, size);
     Stream s{gst_harness_new("whycombmetadec"), 0, {}};
     s.form = in.take<std::uint8_t>() % 3;

@@ -42,6 +42,21 @@ void put_key(std::string& out, const char* key) {
     out += "\":";
 }
 
+// "key":value, (every field but an object's last is followed by a comma)
+template <typename Int>
+void put_int_field(std::string& out, const char* key, Int v) {
+    put_key(out, key);
+    put_int(out, v);
+    out += ',';
+}
+
+void put_string_field(std::string& out, const char* key, const char* v) {
+    put_key(out, key);
+    out += '"';
+    out += v;
+    out += "\",";
+}
+
 // A parsed JSON value: just what a record needs (objects keep their key order).
 struct Json {
     enum class Type { Null, Bool, Number, String, Array, Object } type = Type::Null;
@@ -281,45 +296,28 @@ bool read_marker(const Json& j, MarkerResult& m, std::string& error) {
 void encode_json(const FrameRecord& r, std::string& out) {
     out.clear();
     out += '{';
-    put_key(out, "frame");
-    put_int(out, r.frame);
-    out += ',';
+    put_int_field(out, "frame", r.frame);
     put_key(out, "pts");
     if (r.pts_ns == FrameRecord::kNoPts) {
-        out += "null";
+        out += "null,";
     } else {
         put_int(out, r.pts_ns / 1000000000u);
         char frac[16];  // integers print alike in every locale
-        std::snprintf(frac, sizeof frac, ".%09llu", static_cast<unsigned long long>(r.pts_ns % 1000000000u));
+        std::snprintf(frac, sizeof frac, ".%09llu,", static_cast<unsigned long long>(r.pts_ns % 1000000000u));
         out += frac;
     }
-    out += ',';
-    put_key(out, "width");
-    put_int(out, r.width);
-    out += ',';
-    put_key(out, "height");
-    put_int(out, r.height);
-    out += ',';
-    put_key(out, "method");
-    out += '"';
-    out += to_string(r.result.method);
-    out += "\",";
+    put_int_field(out, "width", r.width);
+    put_int_field(out, "height", r.height);
+    put_string_field(out, "method", to_string(r.result.method));
     put_key(out, "markers");
     out += '[';
     for (std::size_t i = 0; i < r.result.markers.size(); ++i) {
         const MarkerResult& m = r.result.markers[i];
         if (i > 0) out += ',';
         out += '{';
-        put_key(out, "slot");
-        put_int(out, m.slot);
-        out += ',';
-        put_key(out, "id");
-        put_int(out, m.id);
-        out += ',';
-        put_key(out, "state");
-        out += '"';
-        out += to_string(m.state);
-        out += "\",";
+        put_int_field(out, "slot", m.slot);
+        put_int_field(out, "id", m.id);
+        put_string_field(out, "state", to_string(m.state));
         if (m.state != TrackState::Lost) {
             const std::pair<const char*, double> fields[] = {{"x", m.x}, {"y", m.y}, {"angle", m.angle},
                                                              {"a", m.a}, {"b", m.b}, {"axis_angle", m.axis_angle}};
@@ -329,7 +327,7 @@ void encode_json(const FrameRecord& r, std::string& out) {
                 out += ',';
             }
         }
-        put_key(out, "confidence");
+        put_key(out, "confidence");  // the last field: no comma
         put_double(out, m.confidence);
         out += '}';
     }
