@@ -145,7 +145,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (int k = 0; k < kMaxSteps && in.rest_size() > 0; ++k) {
         switch (in.take<std::uint8_t>() % kSteps) {
             case kRaw: {
-                const std::size_t n = std::min<std::size_t>(in.take<std::uint16_t>() % 2048, in.rest_size());
+                const std::size_t length = in.take<std::uint16_t>() % 2048;  // before rest_size(): it moves the input on
+                const std::size_t n = std::min(length, in.rest_size());
                 std::string bytes(reinterpret_cast<const char*>(in.rest()), n);
                 for (std::size_t i = 0; i < n; ++i) in.take<std::uint8_t>();
                 push(s, bytes);
@@ -153,7 +154,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             }
             case kRecord: {
                 const whycomb::FrameRecord r = record_from(in);
-                CHECK(without_header(push(s, encoded(s, r))) == rows_of(s, r));
+                const std::string got = without_header(push(s, encoded(s, r))), want = rows_of(s, r);
+                if (got != want) std::fprintf(stderr, "form %d\ngot:  [%s]\nwant: [%s]\n", s.form, got.c_str(), want.c_str());
+                CHECK(got == want);
                 break;
             }
             case kCutRecord: {
