@@ -25,7 +25,7 @@ struct DecoderState {
     Form form = Form::Klv;
     bool header_sent = false;
     guint64 unreadable = 0;  // records that could not be read (the first is posted as a warning)
-    guint64 foreign = 0;     // KLV packets with another key (other metadata in the same stream)
+    bool skipping_foreign = false;  // KLV packets with another key (other metadata in the stream) seen
     whycomb::FrameRecord record;
     std::ostringstream rows;
     std::string text;
@@ -106,28 +106,16 @@ static void decode_buffer(GstWhycombMetaDec* self, const guint8* data, gsize siz
     std::string error;
     if (st.form == Form::Klv) {
         // One packet per buffer from tsdemux, but packets may also come back to back.
-        gsize at = 0;
-        while (at < size) {
-            const guint8* p = data + at;
-            const gsize left = size - at;
-            gsize length = 0, header = 17;
-            if (left >= 17 && p[16] < 128) {
-                length = p[16];
-            } else if (left >= 17 && (p[16] & 0x7F) >= 1 && (p[16] & 0x7F) <= 8 && left >= 17u + (p[16] & 0x7F)) {
-                header = 17u + (p[16] & 0x7F);
-                for (gsize i = 17; i < header; ++i) length = length << 8 | p[i];
-            } else {
+        for (gsize at = 0; at < size;) {
+            const gsize packet = whycomb::klv_packet_size(data + at, size - at);
+            if (packet == 0) {
                 note_unreadable(self, pts, "a KLV packet is cut short");
                 return;
             }
-            if (length > left - header) {
-                note_unreadable(self, pts, "a KLV packet is cut short");
-                return;
-            }
-            const gsize packet = header + length;
-            if (std::memcmp(p, whycomb::kRecordKlvKey.data(), 16) != 0) {
-                if (st.foreign++ == 0) GST_INFO_OBJECT(self, "skipping KLV packets with another key");
-            } else if (whycomb::decode_klv(p, packet, st.record, error)) {
+            if (std::memcmp(data + at, whycomb::kRecordKlvKey.data(), whycomb::kRecordKlvKey.size()) != 0) {
+                if (!st.skipping_foreign) GST_INFO_OBJECT(self, "skipping KLV packets with another key");
+                st.skipping_foreign = true;
+            } else if (whycomb::decode_klv(data + at, packet, st.record, error)) {
                 add_rows(st);
             } else {
                 note_unreadable(self, pts, error);
@@ -221,7 +209,8 @@ static GstStateChangeReturn change_state(GstElement* element, GstStateChange tra
     if (transition == GST_STATE_CHANGE_READY_TO_PAUSED) {
         DecoderState& st = *self->state;
         st.header_sent = false;
-        st.unreadable = st.foreign = 0;
+        st.unreadable = 0;
+        st.skipping_foreign = false;
         st.rows.str(std::string());
     }
     return GST_ELEMENT_CLASS(gst_whycomb_meta_dec_parent_class)->change_state(element, transition);

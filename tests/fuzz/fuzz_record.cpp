@@ -1,7 +1,8 @@
 // Fuzz target: a recorded result stream as a file may hand it back (whycombmetadec's input):
 // the same bytes as a KLV packet and as a JSON line.
 //
-// Either form parses into a record or is refused with a reason; what parses encodes again into
+// Either form parses into a record or is refused with a reason; the KLV framing
+// (klv_packet_size) stays within the bytes; what parses encodes again into
 // a record that reads back the same (encode(decode(x)) is a fixed point).
 #include "fuzz_target.h"
 
@@ -15,10 +16,14 @@ namespace {
 void klv_round_trip(const std::uint8_t* data, std::size_t size) {
     whycomb::FrameRecord r, again;
     std::string error;
+    // The framing never claims bytes past the data, and a whole record is one packet.
+    const std::size_t packet = whycomb::klv_packet_size(data, size);
+    if (packet > size) __builtin_trap();
     if (!whycomb::decode_klv(data, size, r, error)) {
         if (error.empty()) __builtin_trap();
         return;
     }
+    if (packet != size) __builtin_trap();
     std::vector<std::uint8_t> a, b;
     whycomb::encode_klv(r, a);
     if (!whycomb::decode_klv(a.data(), a.size(), again, error)) __builtin_trap();

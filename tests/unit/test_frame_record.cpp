@@ -170,6 +170,19 @@ TEST(FrameRecordKlv, RefusesEveryCutAndADifferentKey) {
     EXPECT_NE(error.find("lacks its position"), std::string::npos) << error;
 }
 
+TEST(FrameRecordKlv, PacketSizeFramesPacketsRunTogether) {
+    FrameRecord r = small_record();
+    r.result.markers.assign(kRecordMaxMarkers, MarkerResult{});  // a long-form BER length too
+    for (const FrameRecord& rec : {small_record(), r}) {
+        std::vector<std::uint8_t> packet;
+        encode_klv(rec, packet);
+        const std::size_t n = packet.size();
+        packet.insert(packet.end(), {0x06, 0x0E, 0x2B});  // the start of the next packet
+        EXPECT_EQ(klv_packet_size(packet.data(), packet.size()), n);
+        for (std::size_t cut = 0; cut < n; ++cut) EXPECT_EQ(klv_packet_size(packet.data(), cut), 0u) << cut;
+    }
+}
+
 TEST(FrameRecordKlv, SkipsTagsOfALaterVersion) {
     std::vector<std::uint8_t> packet;
     encode_klv(small_record(), packet);

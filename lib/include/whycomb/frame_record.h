@@ -40,6 +40,10 @@ extern const std::array<std::uint8_t, 16> kRecordKlvKey;
 // Appends the record's KLV packet to `out` (cleared first; reuse it to avoid allocations).
 void encode_klv(const FrameRecord& record, std::vector<std::uint8_t>& out);
 
+// The size of the KLV packet (of any key) at the start of `data`: key, BER length and value;
+// 0 when the data ends before the packet does. For streams that run packets together.
+std::size_t klv_packet_size(const std::uint8_t* data, std::size_t size);
+
 // Parses one KLV packet. False, with the reason in `error`, when it is not a whole WhyComb
 // record. Unknown tags are skipped, so later versions can add fields.
 bool decode_klv(const std::uint8_t* data, std::size_t size, FrameRecord& out, std::string& error);

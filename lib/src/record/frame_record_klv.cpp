@@ -166,6 +166,14 @@ bool read_marker(Reader set, MarkerResult& m, std::string& error) {
 
 }  // namespace
 
+std::size_t klv_packet_size(const std::uint8_t* data, std::size_t size) {
+    if (size <= kRecordKlvKey.size()) return 0;
+    Reader after_key(data + kRecordKlvKey.size(), size - kRecordKlvKey.size());
+    std::size_t length;
+    if (!after_key.ber_length(length) || length > after_key.size()) return 0;
+    return size - after_key.size() + length;
+}
+
 void encode_klv(const FrameRecord& r, std::vector<std::uint8_t>& out) {
     std::vector<std::uint8_t> set;
     set.reserve(64 + 96 * r.result.markers.size());
