@@ -45,15 +45,11 @@ need_element aravissrc whycomb whycombmetaenc x264enc
 csv=${csv:-${out%.*}.csv}
 mux=$(muxer_for "$out")
 
-src=(aravissrc)
-[ -n "$camera" ] && src+=("camera-name=$camera")
-[ -n "$frames" ] && src+=("num-buffers=$frames")
-[ -n "$fps" ] && src+=("features=AcquisitionFrameRate=$fps")
+camera_source "$camera" "$frames" "$fps"
 
 echo "recording to $out and $csv (Ctrl-C to stop)"
-gst-launch-1.0 -e "${src[@]}" ! video/x-raw,format=GRAY8 ! \
-    whycomb overlay=true location="$csv" "$@" ! tee name=t \
+gst-launch-1.0 -e "${camera_src[@]}" ! whycomb overlay=true location="$csv" "$@" ! tee name=t \
     t. ! queue ! videoconvert ! x264enc tune=zerolatency speed-preset=veryfast ! h264parse ! \
     "$mux" name=m ! filesink location="$out" \
-    t. ! whycombmetaenc ! queue max-size-buffers=0 max-size-bytes=0 max-size-time=0 ! m.
+    "${record_branch[@]}"
 summarise_csv "$csv"

@@ -45,6 +45,23 @@ demuxer_for() {
     esac
 }
 
+# Sets camera_src to the pipeline's start for an Aravis camera: $1 camera-name (an IP address
+# or a device id; empty: the first camera found), $2 frames to take (empty: no end), $3 frame
+# rate (empty: the camera's). The capsfilter matters: aravissrc offers Bayer to elements that
+# take anything.
+camera_source() {
+    camera_src=(aravissrc)
+    [ -n "$1" ] && camera_src+=("camera-name=$1")
+    [ -n "$2" ] && camera_src+=("num-buffers=$2")
+    [ -n "$3" ] && camera_src+=("features=AcquisitionFrameRate=$3")
+    camera_src+=(! video/x-raw,format=GRAY8)
+}
+
+# The branch of a tee named t that records the result into the muxer named m. Its queue must not
+# be bounded by time: the muxer waits for video, x264enc holds dozens of frames before its first,
+# and a queue's default second of records would fill and hang the tee (docs/recording.md).
+record_branch=(t. ! whycombmetaenc ! queue max-size-buffers=0 max-size-bytes=0 max-size-time=0 ! m.)
+
 # Frames per state, and the mean speed (px/frame) over consecutive positioned frames.
 summarise_csv() {
     awk -F, '

@@ -44,15 +44,15 @@ mkdir -p "$out"
 "$build/lib/whycomb" synth --preset occluded --frames "$frames" -o "$out/frames"
 
 # ---- track --------------------------------------------------------------------------------------
+# shellcheck source=pipelines/common.sh
+source "$repo/pipelines/common.sh"
 # The tee's second branch records each frame's result in the MP4 as a JSON text track.
 gst-launch-1.0 -e multifilesrc location="$out/frames/%05d.png" caps=image/png,framerate=10/1 ! pngdec ! \
     videoconvert ! video/x-raw,format=GRAY8 ! whycomb overlay=true location="$out/track.csv" ! tee name=t \
     t. ! queue ! videoconvert ! x264enc ! mp4mux name=m ! filesink location="$out/annotated.mp4" \
-    t. ! whycombmetaenc ! queue max-size-buffers=0 max-size-bytes=0 max-size-time=0 ! m.
+    "${record_branch[@]}"
 
 # ---- summary ------------------------------------------------------------------------------------
-# shellcheck source=pipelines/common.sh
-source "$repo/pipelines/common.sh"
 summarise_csv "$out/track.csv"
 # Position error against the truth (rows with a position and a truth centre), and how often the
 # element claimed a position while the marker was less than half visible.

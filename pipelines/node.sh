@@ -52,11 +52,8 @@ if [ -n "$frames_in" ]; then
     src+=(! pngdec ! videoconvert ! video/x-raw,format=GRAY8 ! identity sync=true)
 else
     need_element aravissrc
-    src=(aravissrc)
-    [ -n "$camera" ] && src+=("camera-name=$camera")
-    [ -n "$count" ] && src+=("num-buffers=$count")
-    [ -n "$fps" ] && src+=("features=AcquisitionFrameRate=$fps")
-    src+=(! video/x-raw,format=GRAY8)
+    camera_source "$camera" "$count" "$fps"
+    src=("${camera_src[@]}")
 fi
 whycomb=(whycomb)
 [ -n "$csv" ] && whycomb+=("location=$csv")
@@ -65,4 +62,4 @@ echo "streaming to srt://$recorder (Ctrl-C to stop)"
 gst-launch-1.0 -e "${src[@]}" ! "${whycomb[@]}" "$@" ! tee name=t \
     t. ! queue ! videoconvert ! x264enc tune=zerolatency speed-preset=veryfast ! h264parse ! \
     mpegtsmux name=m ! srtsink "uri=srt://$recorder" \
-    t. ! whycombmetaenc ! queue max-size-buffers=0 max-size-bytes=0 max-size-time=0 ! m.
+    "${record_branch[@]}"
