@@ -8,6 +8,7 @@ whycomb_sources = files(
   'src/inner_filter.cpp',
   'src/code_reader.cpp',
   'src/circle_detector.cpp',
+  'src/dark_segments.cpp',
   'src/pass_pool.cpp',
   'src/marker_profile.cpp',
   'src/appearance.cpp',

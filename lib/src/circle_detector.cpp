@@ -5,6 +5,7 @@
 #include "whycomb/appearance.h"
 #include "whycomb/marker_profile.h"
 #include "bilinear.h"
+#include "dark_segments.h"
 #include "make_room.h"
 #include "pass_pool.h"
 
@@ -115,6 +116,7 @@ struct Scanner {
     std::vector<Run> stack;
     std::vector<Detection> found;
     std::vector<std::array<double, 2>> edge_points;  // scratch of the ring split
+    detail::DarkSegments segments;                   // of a full-frame pass (scan_frame)
 
     // Set during a full-frame search that the caller lets split rings (the only search that
     // does: near a followed marker the tracker's kernels see through a worker touching it).
@@ -950,6 +952,55 @@ struct Scanner {
         return got;
     }
 
+    // One pass at `thr` over the whole frame, every pixel a seed: the frame's dark segments,
+    // examined as rings in the order the raster scan of scan() meets them. The segmentation
+    // reads each pixel once (dark_segments.h) instead of filling from each seed; what each
+    // examination sees is what it saw there: the segment's moments, box and pixel sum, the
+    // labels of the segments met before it (a ring split reads them) and, for the split, the
+    // runs in the fill's order. The result is scan()'s; of the work counters, a pixel counts
+    // as classified once.
+    template <class Pixel>
+    int scan_frame(const ImageViewT<Pixel>& img, const ImageView& any, int thr, int wanted) {
+        begin_pass();
+        segments.segment(img, thr);
+        stats.pixels_classified += static_cast<std::int64_t>(W) * H;
+        // The centre and hole fills' stack: the dark fills of the frame no longer grow it in
+        // the first frames, so give it room for a large bright region once.
+        detail::make_room(stack, static_cast<std::size_t>(W) * H / 64);
+        const Label stamp = static_cast<Label>((epoch << kEpochShift) | kDark);
+        const bool split = splitting && p.split_touching_rings;  // what examine() may split
+        int got = 0, count = 0;
+        Detection det;
+        for (const detail::DarkSegments::Component& c : segments.components()) {
+            if ((++count & 1023) == 0 && overtaken()) return got;
+            if (split) {
+                segments.for_each_run(c, [&](const Run& r) {
+                    Label* lrow = labels.data() + static_cast<std::size_t>(r.y) * W;
+                    std::fill(lrow + r.x0, lrow + r.x1 + 1, stamp);
+                });
+            }
+            stats.pixels_filled += static_cast<std::int64_t>(c.m.n);
+            Fill<Pixel> ring;
+            ring.seg.m = c.m;
+            ring.seg.min_x = c.min_x;
+            ring.seg.max_x = c.max_x;
+            ring.seg.min_y = c.min_y;
+            ring.seg.max_y = c.max_y;
+            ring.value_sum = static_cast<double>(c.value_sum);
+            const std::size_t mark = runs.size();
+            ring.seg.run_begin = mark;
+            if (split) segments.append_fill_order(c, runs);
+            ring.seg.run_end = runs.size();
+            const bool ok = examine(img, any, ring, thr, det);
+            runs.resize(mark);
+            if (ok) {
+                found.push_back(det);
+                if (++got >= wanted) return got;
+            }
+        }
+        return got;
+    }
+
     int full_step() const {
         if (p.scan_step > 0) return p.scan_step;
         // The ring of the smallest accepted marker is 0.4 * min_radius wide; a grid finer than
@@ -1089,7 +1140,9 @@ struct CircleDetector::Impl {
                   int wanted) {
         ++s.stats.full_frame_passes;
         s.splitting = split_rings;
-        const int got = s.scan(img, any, thr, Box{0, 0, s.W - 1, s.H - 1}, s.full_step(), false, 0, 0, 0, wanted);
+        const int step = s.full_step();
+        const int got = step == 1 ? s.scan_frame(img, any, thr, wanted)
+                                  : s.scan(img, any, thr, Box{0, 0, s.W - 1, s.H - 1}, step, false, 0, 0, 0, wanted);
         s.splitting = false;
         return got;
     }
@@ -1216,7 +1269,10 @@ struct CircleDetector::Impl {
     void share_scratch() {
         std::size_t runs = main.runs.capacity(), stack = main.stack.capacity(), edge = main.edge_points.capacity();
         std::size_t queries = 0;
+        std::size_t seg_runs = main.segments.run_capacity(), seg_comps = main.segments.component_capacity();
         for (const auto& w : workers) {
+            seg_runs = std::max(seg_runs, w->segments.run_capacity());
+            seg_comps = std::max(seg_comps, w->segments.component_capacity());
             runs = std::max(runs, w->runs.capacity());
             stack = std::max(stack, w->stack.capacity());
             edge = std::max(edge, w->edge_points.capacity());
@@ -1226,6 +1282,7 @@ struct CircleDetector::Impl {
             s.runs.reserve(runs);
             s.stack.reserve(stack);
             s.edge_points.reserve(edge);
+            s.segments.reserve(seg_runs, seg_comps);
         };
         reserve(main);
         for (auto& w : workers) {

@@ -1,0 +1,200 @@
+// The full-frame pass's segmentation (lib/src/dark_segments.h) against the plainest reference:
+// a pixel-by-pixel breadth-first labelling of the 4-connected dark regions, in raster order of
+// their first pixel, with moments summed pixel by pixel; and, for the order a ring split walks
+// a segment's runs, a span fill written out as the detector's (one pixel at a time: extend the
+// run left and right, push it, pop the last, search the row above then below, left to right).
+#include "dark_segments.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <deque>
+#include <random>
+#include <vector>
+
+using namespace whycomb;
+using detail::DarkSegments;
+
+namespace {
+
+template <class Pixel>
+struct Frame {
+    int w, h;
+    std::vector<Pixel> px;
+    ImageViewT<Pixel> view() const { return ImageViewT<Pixel>(px.data(), w, h, w * static_cast<int>(sizeof(Pixel))); }
+    bool dark(int x, int y, int t) const { return int(px[static_cast<std::size_t>(y) * w + x]) < t; }
+};
+
+// Blobs and noise: runs that cross 64-pixel blocks and row ends, single pixels, rings.
+template <class Pixel>
+Frame<Pixel> random_frame(int w, int h, unsigned seed, int scale) {
+    std::mt19937 rng(seed);
+    Frame<Pixel> f{w, h, std::vector<Pixel>(static_cast<std::size_t>(w) * h)};
+    std::uniform_int_distribution<int> level(0, 255);
+    std::uniform_real_distribution<double> u(0, 1);
+    const double cx = u(rng) * w, cy = u(rng) * h, r = 0.2 * std::min(w, h) + 1;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const double d = std::hypot(x - cx, y - cy);
+            int v = level(rng);
+            if (d < r && d > 0.5 * r) v /= 3;  // a dark ring
+            if (u(rng) < 0.3) v = (v + 255) / 2;
+            f.px[static_cast<std::size_t>(y) * w + x] = static_cast<Pixel>(v * scale);
+        }
+    return f;
+}
+
+struct RefComponent {
+    Moments m;
+    int min_x, max_x, min_y, max_y;
+    std::uint64_t value_sum = 0;
+};
+
+template <class Pixel>
+std::vector<RefComponent> reference_components(const Frame<Pixel>& f, int t) {
+    std::vector<int> label(f.px.size(), -1);
+    std::vector<RefComponent> out;
+    for (int y = 0; y < f.h; ++y)
+        for (int x = 0; x < f.w; ++x) {
+            if (!f.dark(x, y, t) || label[static_cast<std::size_t>(y) * f.w + x] >= 0) continue;
+            RefComponent c{{}, x, x, y, y, 0};
+            std::deque<std::pair<int, int>> q{{x, y}};
+            label[static_cast<std::size_t>(y) * f.w + x] = static_cast<int>(out.size());
+            while (!q.empty()) {
+                const auto [px, py] = q.front();
+                q.pop_front();
+                c.m.add_run(Run{py, px, px});  // one pixel at a time
+                c.value_sum += f.px[static_cast<std::size_t>(py) * f.w + px];
+                c.min_x = std::min(c.min_x, px);
+                c.max_x = std::max(c.max_x, px);
+                c.min_y = std::min(c.min_y, py);
+                c.max_y = std::max(c.max_y, py);
+                const int nb[4][2] = {{px - 1, py}, {px + 1, py}, {px, py - 1}, {px, py + 1}};
+                for (const auto& n : nb) {
+                    if (n[0] < 0 || n[1] < 0 || n[0] >= f.w || n[1] >= f.h || !f.dark(n[0], n[1], t)) continue;
+                    int& l = label[static_cast<std::size_t>(n[1]) * f.w + n[0]];
+                    if (l >= 0) continue;
+                    l = static_cast<int>(out.size());
+                    q.push_back({n[0], n[1]});
+                }
+            }
+            out.push_back(c);
+        }
+    return out;
+}
+
+// The detector's span fill from (sx, sy), pixel by pixel: the runs in the order it takes them.
+template <class Pixel>
+std::vector<Run> reference_fill_order(const Frame<Pixel>& f, int t, int sx, int sy) {
+    std::vector<char> taken(f.px.size(), 0);
+    auto fillable = [&](int x, int y) { return f.dark(x, y, t) && !taken[static_cast<std::size_t>(y) * f.w + x]; };
+    std::vector<Run> order, stack;
+    auto take = [&](int x, int y) {
+        int l = x, r = x;
+        while (l > 0 && fillable(l - 1, y)) --l;
+        while (r < f.w - 1 && fillable(r + 1, y)) ++r;
+        for (int i = l; i <= r; ++i) taken[static_cast<std::size_t>(y) * f.w + i] = 1;
+        order.push_back(Run{y, l, r});
+        stack.push_back(Run{y, l, r});
+    };
+    take(sx, sy);
+    while (!stack.empty()) {
+        const Run cur = stack.back();
+        stack.pop_back();
+        for (int ny = cur.y - 1; ny <= cur.y + 1; ny += 2) {
+            if (ny < 0 || ny >= f.h) continue;
+            for (int x = cur.x0; x <= cur.x1; ++x) {
+                if (!fillable(x, ny)) continue;
+                take(x, ny);
+                x = stack.back().x1 + 1;
+            }
+        }
+    }
+    return order;
+}
+
+template <class Pixel>
+void expect_reference(const Frame<Pixel>& f, int t, DarkSegments& seg) {
+    seg.segment(f.view(), t);
+    const std::vector<RefComponent> ref = reference_components(f, t);
+    const auto& got = seg.components();
+    ASSERT_EQ(got.size(), ref.size()) << f.w << "x" << f.h << " at " << t;
+    std::vector<Run> order;
+    for (std::size_t k = 0; k < ref.size(); ++k) {
+        const auto& g = got[k];
+        const RefComponent& r = ref[k];
+        // Integer sums: equal whatever the order they were added in.
+        EXPECT_EQ(g.m.n, r.m.n);
+        EXPECT_EQ(g.m.sx, r.m.sx);
+        EXPECT_EQ(g.m.sy, r.m.sy);
+        EXPECT_EQ(g.m.sxx, r.m.sxx);
+        EXPECT_EQ(g.m.sxy, r.m.sxy);
+        EXPECT_EQ(g.m.syy, r.m.syy);
+        EXPECT_EQ(g.value_sum, r.value_sum);
+        EXPECT_EQ(g.min_x, r.min_x);
+        EXPECT_EQ(g.max_x, r.max_x);
+        EXPECT_EQ(g.min_y, r.min_y);
+        EXPECT_EQ(g.max_y, r.max_y);
+        std::size_t runs = 0;
+        double n = 0;
+        seg.for_each_run(g, [&](const Run& run) {
+            ++runs;
+            n += run.x1 - run.x0 + 1;
+        });
+        EXPECT_EQ(n, r.m.n);
+        // The fill starts at the first pixel of the segment in raster order.
+        int sx = -1;
+        seg.for_each_run(g, [&](const Run& run) {
+            if (sx < 0) sx = run.x0;
+        });
+        order.clear();
+        seg.append_fill_order(g, order);
+        const std::vector<Run> want = reference_fill_order(f, t, sx, g.min_y);
+        ASSERT_EQ(order.size(), want.size());
+        EXPECT_EQ(order.size(), runs);
+        for (std::size_t i = 0; i < want.size(); ++i) {
+            EXPECT_EQ(order[i].y, want[i].y);
+            EXPECT_EQ(order[i].x0, want[i].x0);
+            EXPECT_EQ(order[i].x1, want[i].x1);
+        }
+    }
+}
+
+}  // namespace
+
+TEST(DarkSegments, MatchAPixelByPixelLabellingAndTheSpanFillsOrder) {
+    DarkSegments seg;  // one, reused: its scratch carries over from frame to frame
+    const int sizes[][2] = {{1, 1}, {64, 3}, {65, 7}, {130, 40}, {200, 37}, {3, 90}, {127, 128}};
+    unsigned seed = 1;
+    for (const auto& s : sizes)
+        for (const int t : {0, 1, 60, 128, 200, 256}) {
+            expect_reference(random_frame<std::uint8_t>(s[0], s[1], seed, 1), t, seg);
+            ++seed;
+        }
+}
+
+TEST(DarkSegments, SixteenBitPixelsSegmentAsEightBitOnes) {
+    DarkSegments seg8, seg16;
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+        const Frame<std::uint8_t> f8 = random_frame<std::uint8_t>(150, 60, seed, 1);
+        const Frame<std::uint16_t> f16 = random_frame<std::uint16_t>(150, 60, seed, 256);
+        expect_reference(f16, 100 * 256, seg16);
+        seg8.segment(f8.view(), 100);
+        ASSERT_EQ(seg8.components().size(), seg16.components().size());
+        for (std::size_t k = 0; k < seg8.components().size(); ++k)
+            EXPECT_EQ(seg8.components()[k].m.sxy, seg16.components()[k].m.sxy);
+    }
+}
+
+// A frame with no dark pixel and one that is all dark: nothing, and one segment of every pixel.
+TEST(DarkSegments, EmptyAndFullFrames) {
+    Frame<std::uint8_t> f{100, 20, std::vector<std::uint8_t>(2000, 50)};
+    DarkSegments seg;
+    seg.segment(f.view(), 50);
+    EXPECT_TRUE(seg.components().empty());
+    seg.segment(f.view(), 51);
+    ASSERT_EQ(seg.components().size(), 1u);
+    EXPECT_EQ(seg.components()[0].m.n, 2000);
+    EXPECT_EQ(seg.components()[0].value_sum, 2000u * 50);
+    EXPECT_EQ(seg.runs(), 20u);
+}
