@@ -117,6 +117,10 @@ struct Scanner {
     std::vector<Detection> found;
     std::vector<std::array<double, 2>> edge_points;  // scratch of the ring split
     detail::DarkSegments segments;                   // of a full-frame pass (scan_frame)
+    // While scan_frame examines a segment: its first run, and each of its runs' index in
+    // `segments` beside their copies from `run_begin` on in `runs` (for the ring split).
+    int ring_root = -1;
+    std::vector<int> ring_index;
 
     // Set during a full-frame search that the caller lets split rings (the only search that
     // does: near a followed marker the tracker's kernels see through a worker touching it).
@@ -479,9 +483,18 @@ struct Scanner {
             stats.pixels_classified += 3;
             if (int(row[x]) < thr || int(row[x + 1]) < thr || int(row[x + 2]) < thr) continue;
             // Inside a hole the row meets the ring again to the right; a gap open to the edge of
-            // the box is the outside (filling it would only leak out).
+            // the box is the outside (filling it would only leak out). The ring, or any dark
+            // segment examined before it: in scan_frame's segments, the first run to the right
+            // of a segment not later than the ring's, as the labels of scan() tell it.
             int xe = x + 3;
-            while (xe <= inside.x1 && lrow[xe] != dark_stamp) ++xe;
+            if (ring_root >= 0) {
+                const int end = segments.row_end(ring_index[k - o.run_begin]);
+                int j = ring_index[k - o.run_begin] + 1;
+                while (j < end && segments.run(j).x0 <= inside.x1 && segments.root(j) > ring_root) ++j;
+                xe = j < end && segments.run(j).x0 <= inside.x1 ? segments.run(j).x0 : inside.x1 + 1;
+            } else {
+                while (xe <= inside.x1 && lrow[xe] != dark_stamp) ++xe;
+            }
             stats.pixels_classified += xe - x - 3;
             if (xe > inside.x1) continue;
             const std::size_t hole_begin = runs.size();
@@ -955,10 +968,11 @@ struct Scanner {
     // One pass at `thr` over the whole frame, every pixel a seed: the frame's dark segments,
     // examined as rings in the order the raster scan of scan() meets them. The segmentation
     // reads each pixel once (dark_segments.h) instead of filling from each seed; what each
-    // examination sees is what it saw there: the segment's moments, box and pixel sum, the
-    // labels of the segments met before it (a ring split reads them) and, for the split, the
-    // runs in the fill's order. The result is scan()'s; of the work counters, a pixel counts
-    // as classified once.
+    // examination sees is what it saw there: the segment's moments, box and pixel sum and, for
+    // the ring split, the runs in the fill's order and which dark segments came before it
+    // (scan() labelled them; here their order in `segments` tells, and no dark pixel is
+    // labelled). The result is scan()'s; the work counters differ (a pixel is classified once
+    // here, and the bright fills classify the dark pixels they meet, which are unlabelled).
     template <class Pixel>
     int scan_frame(const ImageViewT<Pixel>& img, const ImageView& any, int thr, int wanted) {
         begin_pass();
@@ -967,18 +981,11 @@ struct Scanner {
         // The centre and hole fills' stack: the dark fills of the frame no longer grow it in
         // the first frames, so give it room for a large bright region once.
         detail::make_room(stack, static_cast<std::size_t>(W) * H / 64);
-        const Label stamp = static_cast<Label>((epoch << kEpochShift) | kDark);
         const bool split = splitting && p.split_touching_rings;  // what examine() may split
         int got = 0, count = 0;
         Detection det;
         for (const detail::DarkSegments::Component& c : segments.components()) {
             if ((++count & 1023) == 0 && overtaken()) return got;
-            if (split) {
-                segments.for_each_run(c, [&](const Run& r) {
-                    Label* lrow = labels.data() + static_cast<std::size_t>(r.y) * W;
-                    std::fill(lrow + r.x0, lrow + r.x1 + 1, stamp);
-                });
-            }
             stats.pixels_filled += static_cast<std::int64_t>(c.m.n);
             Fill<Pixel> ring;
             ring.seg.m = c.m;
@@ -989,9 +996,14 @@ struct Scanner {
             ring.value_sum = static_cast<double>(c.value_sum);
             const std::size_t mark = runs.size();
             ring.seg.run_begin = mark;
-            if (split) segments.append_fill_order(c, runs);
+            if (split) {
+                ring_index.clear();
+                segments.append_fill_order(c, runs, ring_index);
+                ring_root = c.first_run;
+            }
             ring.seg.run_end = runs.size();
             const bool ok = examine(img, any, ring, thr, det);
+            ring_root = -1;
             runs.resize(mark);
             if (ok) {
                 found.push_back(det);
@@ -1283,6 +1295,7 @@ struct CircleDetector::Impl {
             s.stack.reserve(stack);
             s.edge_points.reserve(edge);
             s.segments.reserve(seg_runs, seg_comps);
+            s.ring_index.reserve(runs);  // never longer than the run store
         };
         reserve(main);
         for (auto& w : workers) {

@@ -159,7 +159,7 @@ void DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold) {
     }
 }
 
-void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out) {
+void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out, std::vector<int>& index) {
     if (++call_ == 0) {  // wrapped: forget every earlier call's marks
         std::fill(taken_.begin(), taken_.end(), 0u);
         call_ = 1;
@@ -170,6 +170,7 @@ void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out) 
     const auto take = [&](int k) {
         taken_[k] = call_;
         out.push_back(runs_[k]);
+        index.push_back(k);
         stack_.push_back(k);
     };
     // As the span fill: the run popped last is searched next, the row above before the row

@@ -45,8 +45,16 @@ public:
     }
 
     // Appends the runs of component c to `out` in the order the detector's span fill, started
-    // at the component's first pixel, takes them (its ring split walks them in that order).
-    void append_fill_order(const Component& c, std::vector<Run>& out);
+    // at the component's first pixel, takes them (its ring split walks them in that order), and
+    // their indices to `index`.
+    void append_fill_order(const Component& c, std::vector<Run>& out, std::vector<int>& index);
+
+    // Run k's component, as the index of the component's first run: components compare in
+    // raster order of their first pixel as these do.
+    int root(int k) const { return parent_[k]; }
+    // Run k, and the end of the runs of its row (the runs of a row go left to right).
+    const Run& run(int k) const { return runs_[k]; }
+    int row_end(int k) const { return row_start_[runs_[k].y + 1]; }
 
     std::size_t runs() const { return runs_.size(); }
     // Room for this many runs and components (the detector shares the largest need among its

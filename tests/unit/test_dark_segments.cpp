@@ -120,6 +120,7 @@ void expect_reference(const Frame<Pixel>& f, int t, DarkSegments& seg) {
     const auto& got = seg.components();
     ASSERT_EQ(got.size(), ref.size()) << f.w << "x" << f.h << " at " << t;
     std::vector<Run> order;
+    std::vector<int> index;
     for (std::size_t k = 0; k < ref.size(); ++k) {
         const auto& g = got[k];
         const RefComponent& r = ref[k];
@@ -148,7 +149,9 @@ void expect_reference(const Frame<Pixel>& f, int t, DarkSegments& seg) {
             if (sx < 0) sx = run.x0;
         });
         order.clear();
-        seg.append_fill_order(g, order);
+        index.clear();
+        seg.append_fill_order(g, order, index);
+        ASSERT_EQ(index.size(), order.size());
         const std::vector<Run> want = reference_fill_order(f, t, sx, g.min_y);
         ASSERT_EQ(order.size(), want.size());
         EXPECT_EQ(order.size(), runs);
@@ -156,6 +159,10 @@ void expect_reference(const Frame<Pixel>& f, int t, DarkSegments& seg) {
             EXPECT_EQ(order[i].y, want[i].y);
             EXPECT_EQ(order[i].x0, want[i].x0);
             EXPECT_EQ(order[i].x1, want[i].x1);
+            // The index names the same run, of this component.
+            EXPECT_EQ(seg.run(index[i]).x0, order[i].x0);
+            EXPECT_EQ(seg.run(index[i]).y, order[i].y);
+            EXPECT_EQ(seg.root(index[i]), g.first_run);
         }
     }
 }
