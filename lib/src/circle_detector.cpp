@@ -117,9 +117,9 @@ struct Scanner {
     std::vector<Detection> found;
     std::vector<std::array<double, 2>> edge_points;  // scratch of the ring split
     detail::DarkSegments segments;                   // of a full-frame pass (scan_frame)
-    // While scan_frame examines a segment: its first run, and each of its runs' index in
-    // `segments` beside their copies from `run_begin` on in `runs` (for the ring split).
-    int ring_root = -1;
+    // While scan_frame examines a segment: the segment, and for the ring split, each of its
+    // runs' index in `segments` beside their copies in `runs`.
+    const detail::DarkSegments::Component* ring_component = nullptr;
     std::vector<int> ring_index;
 
     // Set during a full-frame search that the caller lets split rings (the only search that
@@ -469,10 +469,18 @@ struct Scanner {
         if (o.m.n < expected_ratio * min_core) return false;  // too small to hold a ring
         const Box inside{o.min_x + 1, o.min_y + 1, o.max_x - 1, o.max_y - 1};
         const Label dark_stamp = static_cast<Label>((epoch << kEpochShift) | kDark);
+        // A ring of scan_frame's segments gets its runs here, the few that reach this far.
+        std::size_t ring_begin = o.run_begin, ring_end = o.run_end;
+        if (ring_component) {
+            ring_begin = runs.size();
+            ring_index.clear();
+            segments.append_fill_order(*ring_component, runs, ring_index);
+            ring_end = runs.size();
+        }
         const std::size_t mark = runs.size();
         // A hole's pixels on each row begin right after a run of the ring. Hole fills keep their
         // labels until the end, so no pixel is filled twice.
-        for (std::size_t k = o.run_begin; k < o.run_end; ++k) {
+        for (std::size_t k = ring_begin; k < ring_end; ++k) {
             const Run r = runs[k];  // a copy: the hole fills append to the run store
             const int x = r.x1 + 1, y = r.y;
             // A centre is at least three pixels wide on some row; narrower gaps are noise.
@@ -487,9 +495,10 @@ struct Scanner {
             // segment examined before it: in scan_frame's segments, the first run to the right
             // of a segment not later than the ring's, as the labels of scan() tell it.
             int xe = x + 3;
-            if (ring_root >= 0) {
-                const int end = segments.row_end(ring_index[k - o.run_begin]);
-                int j = ring_index[k - o.run_begin] + 1;
+            if (ring_component) {
+                const int ring_root = ring_component->first_run;
+                const int end = segments.row_end(ring_index[k - ring_begin]);
+                int j = ring_index[k - ring_begin] + 1;
                 while (j < end && segments.run(j).x0 <= inside.x1 && segments.root(j) > ring_root) ++j;
                 xe = j < end && segments.run(j).x0 <= inside.x1 ? segments.run(j).x0 : inside.x1 + 1;
             } else {
@@ -981,7 +990,6 @@ struct Scanner {
         // The centre and hole fills' stack: the dark fills of the frame no longer grow it in
         // the first frames, so give it room for a large bright region once.
         detail::make_room(stack, static_cast<std::size_t>(W) * H / 64);
-        const bool split = splitting && p.split_touching_rings;  // what examine() may split
         int got = 0, count = 0;
         Detection det;
         for (const detail::DarkSegments::Component& c : segments.components()) {
@@ -995,15 +1003,10 @@ struct Scanner {
             ring.seg.max_y = c.max_y;
             ring.value_sum = static_cast<double>(c.value_sum);
             const std::size_t mark = runs.size();
-            ring.seg.run_begin = mark;
-            if (split) {
-                ring_index.clear();
-                segments.append_fill_order(c, runs, ring_index);
-                ring_root = c.first_run;
-            }
-            ring.seg.run_end = runs.size();
+            ring.seg.run_begin = ring.seg.run_end = mark;  // a split takes them from ring_component
+            ring_component = &c;
             const bool ok = examine(img, any, ring, thr, det);
-            ring_root = -1;
+            ring_component = nullptr;
             runs.resize(mark);
             if (ok) {
                 found.push_back(det);
