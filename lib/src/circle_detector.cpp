@@ -985,35 +985,41 @@ struct Scanner {
     template <class Pixel>
     int scan_frame(const ImageViewT<Pixel>& img, const ImageView& any, int thr, int wanted) {
         begin_pass();
-        segments.segment(img, thr);
-        stats.pixels_classified += static_cast<std::int64_t>(W) * H;
         // The centre and hole fills' stack: the dark fills of the frame no longer grow it in
         // the first frames, so give it room for a large bright region once.
         detail::make_room(stack, static_cast<std::size_t>(W) * H / 64);
-        int got = 0, count = 0;
-        Detection det;
-        for (const detail::DarkSegments::Component& c : segments.components()) {
-            if ((++count & 1023) == 0 && overtaken()) return got;
-            stats.pixels_filled += static_cast<std::int64_t>(c.m.n);
-            Fill<Pixel> ring;
-            ring.seg.m = c.m;
-            ring.seg.min_x = c.min_x;
-            ring.seg.max_x = c.max_x;
-            ring.seg.min_y = c.min_y;
-            ring.seg.max_y = c.max_y;
-            ring.value_sum = static_cast<double>(c.value_sum);
-            const std::size_t mark = runs.size();
-            ring.seg.run_begin = ring.seg.run_end = mark;  // a split takes them from ring_component
-            ring_component = &c;
-            const bool ok = examine(img, any, ring, thr, det);
-            ring_component = nullptr;
-            runs.resize(mark);
-            if (ok) {
-                found.push_back(det);
-                if (++got >= wanted) return got;
+        struct Examiner final : detail::DarkSegments::Visitor {
+            Scanner& s;
+            const ImageViewT<Pixel>& img;
+            const ImageView& any;
+            int thr, wanted, got = 0, count = 0;
+            Detection det;
+            Examiner(Scanner& s, const ImageViewT<Pixel>& img, const ImageView& any, int thr, int wanted)
+                : s(s), img(img), any(any), thr(thr), wanted(wanted) {}
+            bool visit(const detail::DarkSegments::Component& c) override {
+                if ((++count & 1023) == 0 && s.overtaken()) return false;
+                s.stats.pixels_filled += static_cast<std::int64_t>(c.m.n);
+                Fill<Pixel> ring;
+                ring.seg.m = c.m;
+                ring.seg.min_x = c.min_x;
+                ring.seg.max_x = c.max_x;
+                ring.seg.min_y = c.min_y;
+                ring.seg.max_y = c.max_y;
+                ring.value_sum = static_cast<double>(c.value_sum);
+                const std::size_t mark = s.runs.size();
+                ring.seg.run_begin = ring.seg.run_end = mark;  // a split takes them from ring_component
+                s.ring_component = &c;
+                const bool ok = s.examine(img, any, ring, thr, det);
+                s.ring_component = nullptr;
+                s.runs.resize(mark);
+                if (!ok) return true;
+                s.found.push_back(det);
+                return ++got < wanted;  // enough: the rest of the frame is not read
             }
-        }
-        return got;
+        } examiner(*this, img, any, thr, wanted);
+        const int rows = segments.segment(img, thr, examiner);
+        stats.pixels_classified += static_cast<std::int64_t>(W) * rows;
+        return examiner.got;
     }
 
     int full_step() const {

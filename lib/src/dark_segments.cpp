@@ -3,6 +3,8 @@
 #include "make_room.h"
 
 #include <algorithm>
+#include <functional>
+#include <limits>
 #include <type_traits>
 
 #if defined(__SSE2__)
@@ -47,53 +49,127 @@ std::uint64_t pixel_sum(const Pixel* row, int x0, int x1) {
 
 }  // namespace
 
-void DarkSegments::add_run(int y, int x0, int x1, std::uint64_t sum) {
-    const int k = static_cast<int>(runs_.size());
-    runs_.push_back(Run{y, x0, x1});
-    sums_.push_back(sum);
-    parent_.push_back(k);
-    above_.push_back(-1);
-    below_.push_back(-1);
+// Joins run j of the current row with run i of the row above, which it overlaps.
+void DarkSegments::join(int i, int j) {
+    const int a = find(i), b = find(j);
+    if (a == b) return;
+    if (b == j) {  // j's first overlap: it joins a's segment (its moments are added after)
+        parent_[j] = a;
+        return;
+    }
+    // j joined another segment already: the two merge into the one that starts first. Both
+    // have runs in the row above, so neither has been handed on.
+    const int win = std::min(a, b), lose = std::max(a, b);
+    parent_[lose] = win;
+    Component& w = slots_[slot_[win]].c;
+    const Component& l = slots_[slot_[lose]].c;
+    w.m += l.m;
+    w.min_x = std::min(w.min_x, l.min_x);
+    w.max_x = std::max(w.max_x, l.max_x);
+    w.min_y = std::min(w.min_y, l.min_y);
+    w.max_y = std::max(w.max_y, l.max_y);
+    w.value_sum += l.value_sum;
 }
 
-// Joins the runs of row y with those they overlap in row y - 1 (4-connected: a shared column),
-// and notes for each run the first run of the other row that ends at or after its start.
-void DarkSegments::end_row(int y) {
-    if (y == 0) return;
-    const int a_begin = row_start_[y - 1], a_end = row_start_[y];
+// Row y's runs are in: joins them with row y - 1 and adds each to its segment, or opens one.
+void DarkSegments::open_row(int y) {
     const int b_begin = row_start_[y], b_end = static_cast<int>(runs_.size());
-    for (int i = a_begin, j = b_begin; j < b_end; ++j) {  // row y's first candidates above
-        while (i < a_end && runs_[i].x1 < runs_[j].x0) ++i;
-        above_[j] = i;
+    if (y > 0) {
+        const int a_begin = row_start_[y - 1], a_end = row_start_[y];
+        for (int i = a_begin, j = b_begin; j < b_end; ++j) {  // row y's first candidates above
+            while (i < a_end && runs_[i].x1 < runs_[j].x0) ++i;
+            above_[j] = i;
+        }
+        for (int i = a_begin, j = b_begin; i < a_end; ++i) {  // row y - 1's first candidates below
+            while (j < b_end && runs_[j].x1 < runs_[i].x0) ++j;
+            below_[i] = j;
+        }
+        for (int j = b_begin; j < b_end; ++j)
+            for (int i = above_[j]; i < a_end && runs_[i].x0 <= runs_[j].x1; ++i) join(i, j);
     }
-    for (int i = a_begin, j = b_begin; i < a_end; ++i) {  // row y - 1's first candidates below
-        while (j < b_end && runs_[j].x1 < runs_[i].x0) ++j;
-        below_[i] = j;
+    for (int j = b_begin; j < b_end; ++j) {
+        const Run& r = runs_[j];
+        const std::uint64_t sum = sums_[j - b_begin];
+        const int root = find(j);
+        if (root == j) {
+            Slot s;
+            s.c.min_x = r.x0;
+            s.c.max_x = r.x1;
+            s.c.min_y = s.c.max_y = y;
+            s.c.value_sum = sum;
+            s.c.first_run = j;
+            s.c.m.add_run(r);
+            s.queued = false;
+            slot_[j] = static_cast<int>(slots_.size());
+            slots_.push_back(s);
+            continue;
+        }
+        Component& c = slots_[slot_[root]].c;
+        c.min_x = std::min(c.min_x, r.x0);
+        c.max_x = std::max(c.max_x, r.x1);
+        c.max_y = y;
+        c.value_sum += sum;
+        c.m.add_run(r);
     }
-    for (int j = b_begin; j < b_end; ++j)
-        for (int i = above_[j]; i < a_end && runs_[i].x0 <= runs_[j].x1; ++i) join(i, j);
+}
+
+// The segments with runs in row y - 1 and none in row y are complete: queued in root order.
+void DarkSegments::close_row(int y) {
+    for (int i = row_start_[y - 1]; i < row_start_[y]; ++i) {
+        const int root = find(i);
+        Slot& s = slots_[slot_[root]];
+        if (s.c.max_y == y - 1 && !s.queued) {
+            s.queued = true;
+            ready_.push_back(root);
+            std::push_heap(ready_.begin(), ready_.end(), std::greater<int>());
+        }
+    }
+}
+
+// Hands on the complete segments that start before `limit`, the first run of the first
+// segment still open: every segment before them is complete and handed on already.
+bool DarkSegments::emit_before(int limit, Visitor& v) {
+    while (!ready_.empty() && ready_.front() < limit) {
+        std::pop_heap(ready_.begin(), ready_.end(), std::greater<int>());
+        const int root = ready_.back();
+        ready_.pop_back();
+        if (!v.visit(slots_[slot_[root]].c)) return false;
+    }
+    return true;
 }
 
 template <class Pixel>
-void DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold) {
+int DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold, Visitor& v) {
     const int w = image.width, h = image.height;
     height_ = h;
     // Room for a run per 16 pixels from the first frame on (a hive frame has one per 27 at its
     // worst threshold), so that a later pass at a new threshold does not grow it mid-track.
     const std::size_t room = static_cast<std::size_t>(w) * h / 16 + 64;
     if (runs_.capacity() < room) reserve(room, room / 8);
+    make_room(sums_, static_cast<std::size_t>(w) / 2 + 2);
+    make_room(row_start_, static_cast<std::size_t>(h) + 1);
     runs_.clear();
-    sums_.clear();
     parent_.clear();
+    slot_.clear();
     above_.clear();
     below_.clear();
-    comps_.clear();
-    make_room(row_start_, static_cast<std::size_t>(h) + 1);
-    row_start_.resize(static_cast<std::size_t>(h) + 1);
+    slots_.clear();
+    ready_.clear();
+    row_start_.assign(static_cast<std::size_t>(h) + 1, 0);
 
     for (int y = 0; y < h; ++y) {
         row_start_[y] = static_cast<int>(runs_.size());
+        sums_.clear();
         const Pixel* row = image.row(y);
+        const auto add = [&](int x0, int x1) {
+            const int k = static_cast<int>(runs_.size());
+            runs_.push_back(Run{y, x0, x1});
+            parent_.push_back(k);
+            slot_.push_back(-1);
+            above_.push_back(-1);
+            below_.push_back(-1);
+            sums_.push_back(pixel_sum(row, x0, x1));
+        };
         int open = -1;  // start of a run that continues past the last block, or -1
         for (int base = 0; base < w; base += 64) {
             const int count = std::min(64, w - base);
@@ -102,7 +178,7 @@ void DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold) {
                 if (count == 64 && m == ~std::uint64_t{0}) continue;  // the run goes on
                 const int e = __builtin_ctzll(~m);  // < count where the run ends in this block
                 if (e >= count) continue;
-                add_run(y, open, base + e - 1, pixel_sum(row, open, base + e - 1));
+                add(open, base + e - 1);
                 open = -1;
                 m &= ~std::uint64_t{0} << e;
             }
@@ -114,49 +190,24 @@ void DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold) {
                     open = base + s;
                     break;
                 }
-                add_run(y, base + s, base + e - 1, pixel_sum(row, base + s, base + e - 1));
+                add(base + s, base + e - 1);
                 m &= ~std::uint64_t{0} << e;
             }
         }
-        if (open >= 0) add_run(y, open, w - 1, pixel_sum(row, open, w - 1));
-        end_row(y);
+        if (open >= 0) add(open, w - 1);
+        row_start_[y + 1] = static_cast<int>(runs_.size());
+        open_row(y);
+        if (y == 0) continue;
+        close_row(y);
+        int first_open = std::numeric_limits<int>::max();
+        for (int j = row_start_[y]; j < row_start_[y + 1]; ++j) first_open = std::min(first_open, find(j));
+        if (!emit_before(first_open, v)) return y + 1;
     }
-    row_start_[h] = static_cast<int>(runs_.size());
-
-    // One component per root, in the order of the roots: the raster order of first pixels.
-    // Every parent has a smaller index, so in increasing order a run's parent already points at
-    // its root, and one step more reaches it.
-    const std::size_t n = runs_.size();
-    make_room(next_, n);
-    next_.resize(n);
-    make_room(component_, n);
-    component_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        const int root = parent_[parent_[k]];
-        parent_[k] = root;
-        const Run& r = runs_[k];
-        next_[k] = -1;
-        if (root == static_cast<int>(k)) {
-            Component c;
-            c.min_x = r.x0;
-            c.max_x = r.x1;
-            c.min_y = c.max_y = r.y;
-            c.value_sum = sums_[k];
-            c.first_run = c.last_run = static_cast<int>(k);
-            c.m.add_run(r);
-            component_[k] = static_cast<int>(comps_.size());
-            comps_.push_back(c);
-            continue;
-        }
-        Component& c = comps_[component_[root]];
-        c.min_x = std::min(c.min_x, r.x0);
-        c.max_x = std::max(c.max_x, r.x1);
-        c.max_y = r.y;
-        c.value_sum += sums_[k];
-        c.m.add_run(r);
-        next_[c.last_run] = static_cast<int>(k);
-        c.last_run = static_cast<int>(k);
+    if (h > 0) {
+        close_row(h);  // the segments reaching the last row
+        emit_before(std::numeric_limits<int>::max(), v);
     }
+    return h;
 }
 
 void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out, std::vector<int>& index) {
@@ -191,17 +242,16 @@ void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out, 
 
 void DarkSegments::reserve(std::size_t runs, std::size_t components) {
     runs_.reserve(runs);
-    sums_.reserve(runs);
     parent_.reserve(runs);
+    slot_.reserve(runs);
     above_.reserve(runs);
-    taken_.reserve(runs);
     below_.reserve(runs);
-    next_.reserve(runs);
-    component_.reserve(runs);
-    comps_.reserve(components);
+    taken_.reserve(runs);
+    slots_.reserve(components);
+    ready_.reserve(components);
 }
 
-template void DarkSegments::segment(const ImageViewT<std::uint8_t>&, int);
-template void DarkSegments::segment(const ImageViewT<std::uint16_t>&, int);
+template int DarkSegments::segment(const ImageViewT<std::uint8_t>&, int, Visitor&);
+template int DarkSegments::segment(const ImageViewT<std::uint16_t>&, int, Visitor&);
 
 }  // namespace whycomb::detail

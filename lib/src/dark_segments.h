@@ -4,11 +4,13 @@
 //
 // Why not the flood fill: a span fill from each seed reads a run's rows above and below as it
 // goes, jumping between rows and re-reading pixels it has classified already, and a full-frame
-// pass spends most of its time there (docs/evaluation.md, Speed). This reads each pixel once,
-// in memory order, 16 at a time. A segment's moments, bounding box and pixel sum are integer
-// sums, so they come out as the fill's whatever the order; the segments are listed in the order
-// a raster scan meets their first pixel, which is the order the fill's scan examined them; and
-// `fill_order` gives a segment's runs in the order the fill from that pixel took them.
+// pass spent most of its time there (docs/evaluation.md, Speed). This reads each pixel once,
+// in memory order, 64 at a time. A segment's moments, bounding box and pixel sum are integer
+// sums, so they come out as the fill's whatever the order; a segment is handed on as soon as
+// the sweep has passed it and every segment before it, in the order a raster scan meets their
+// first pixels (the order the fill's scan examined them), so a pass that finds what it wants
+// stops reading the frame there; and `append_fill_order` gives a segment's runs in the order
+// the fill from its first pixel took them.
 #pragma once
 
 #include "whycomb/image_view.h"
@@ -27,43 +29,47 @@ public:
         int min_x, max_x, min_y, max_y;  // inclusive bounding box
         std::uint64_t value_sum;          // sum of the pixel values
         int first_run;                    // index of its first run (its first pixel in raster order)
-        int last_run;
     };
 
-    // Segments `image` (pixels < threshold are dark). Scratch is kept between calls and grows
-    // by doubling, so a frame like the last allocates nothing.
+    // Receives each segment; returns false to end the sweep there.
+    struct Visitor {
+        virtual bool visit(const Component& c) = 0;
+
+    protected:
+        ~Visitor() = default;
+    };
+
+    // Segments `image` (pixels < threshold are dark), handing each segment to `v` in raster
+    // order of its first pixel. Scratch is kept between calls and grows by doubling, so a frame
+    // like the last allocates nothing. Returns the number of rows read.
     template <class Pixel>
-    void segment(const ImageViewT<Pixel>& image, int threshold);
+    int segment(const ImageViewT<Pixel>& image, int threshold, Visitor& v);
 
-    // In raster order of their first pixel.
-    const std::vector<Component>& components() const { return comps_; }
-
-    // Calls f(run) for each run of component c, row by row.
-    template <class F>
-    void for_each_run(const Component& c, F f) const {
-        for (int k = c.first_run; k >= 0; k = next_[k]) f(runs_[k]);
-    }
-
-    // Appends the runs of component c to `out` in the order the detector's span fill, started
-    // at the component's first pixel, takes them (its ring split walks them in that order), and
-    // their indices to `index`.
+    // For the segment being visited: its runs appended to `out` in the order the detector's
+    // span fill, started at its first pixel, takes them (its ring split walks them in that
+    // order), and their indices to `index`.
     void append_fill_order(const Component& c, std::vector<Run>& out, std::vector<int>& index);
 
-    // Run k's component, as the index of the component's first run: components compare in
-    // raster order of their first pixel as these do.
-    int root(int k) const { return parent_[k]; }
+    // Run k's segment, as the index of the segment's first run: segments compare in raster
+    // order of their first pixel as these do. A segment the sweep has not passed yet may still
+    // join one before it, but both come after the one being visited.
+    int root(int k) { return find(k); }
     // Run k, and the end of the runs of its row (the runs of a row go left to right).
     const Run& run(int k) const { return runs_[k]; }
     int row_end(int k) const { return row_start_[runs_[k].y + 1]; }
 
-    std::size_t runs() const { return runs_.size(); }
-    // Room for this many runs and components (the detector shares the largest need among its
+    // Room for this many runs and segments (the detector shares the largest need among its
     // threads' scanners, so that no pass allocates in a later frame).
     void reserve(std::size_t runs, std::size_t components);
     std::size_t run_capacity() const { return runs_.capacity(); }
-    std::size_t component_capacity() const { return comps_.capacity(); }
+    std::size_t component_capacity() const { return slots_.capacity(); }
 
 private:
+    struct Slot {
+        Component c;
+        bool queued;  // closed, waiting for the segments before it
+    };
+
     int find(int k) {
         while (parent_[k] != k) {
             parent_[k] = parent_[parent_[k]];  // path halving
@@ -71,25 +77,20 @@ private:
         }
         return k;
     }
-    // The root is always the smaller index: the set's first run in raster order.
-    void join(int a, int b) {
-        a = find(a);
-        b = find(b);
-        if (a < b) parent_[b] = a;
-        else if (b < a) parent_[a] = b;
-    }
-    void add_run(int y, int x0, int x1, std::uint64_t sum);
-    void end_row(int y);
+    void join(int above, int run);
+    void open_row(int y);
+    void close_row(int y);
+    bool emit_before(int limit, Visitor& v);
 
     int height_ = 0;
     std::vector<Run> runs_;               // raster order
-    std::vector<std::uint64_t> sums_;     // pixel sum of each run
+    std::vector<std::uint64_t> sums_;     // pixel sum of each run of the current row
     std::vector<int> row_start_;          // first run of each row; height + 1 entries
-    std::vector<int> parent_;             // union-find over runs, each parent before its child
-    std::vector<int> component_;          // index of each root's component
+    std::vector<int> parent_;             // union-find over runs; a root is its set's first run
+    std::vector<int> slot_;               // a root's segment in slots_, -1 for a run not yet in one
     std::vector<int> above_, below_;      // first run of the row above / below ending at or after x0
-    std::vector<int> next_;               // next run of the same component, -1 after its last
-    std::vector<Component> comps_;
+    std::vector<Slot> slots_;
+    std::vector<int> ready_;              // min-heap of closed segments' roots
     std::vector<int> stack_;              // of append_fill_order
     std::vector<std::uint32_t> taken_;    // of append_fill_order: the call that took each run
     std::uint32_t call_ = 0;

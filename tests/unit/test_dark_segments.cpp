@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstddef>
+#include <limits>
 #include <deque>
 #include <random>
 #include <vector>
@@ -113,16 +115,36 @@ std::vector<Run> reference_fill_order(const Frame<Pixel>& f, int t, int sx, int 
     return order;
 }
 
+// Collects what the sweep hands on; during each visit, as the detector's ring split does, the
+// segment's runs in the fill's order.
+struct Collect final : DarkSegments::Visitor {
+    DarkSegments& seg;
+    std::vector<DarkSegments::Component> got;
+    std::vector<std::vector<Run>> order;
+    std::vector<std::vector<int>> index;
+    std::vector<int> roots_agree;  // 1 when every run's root() named the segment during the visit
+    std::size_t stop_after = std::numeric_limits<std::size_t>::max();
+    explicit Collect(DarkSegments& s) : seg(s) {}
+    bool visit(const DarkSegments::Component& c) override {
+        got.push_back(c);
+        order.emplace_back();
+        index.emplace_back();
+        seg.append_fill_order(c, order.back(), index.back());
+        int agree = 1;
+        for (const int k : index.back()) agree &= seg.root(k) == c.first_run;
+        roots_agree.push_back(agree);
+        return got.size() < stop_after;
+    }
+};
+
 template <class Pixel>
 void expect_reference(const Frame<Pixel>& f, int t, DarkSegments& seg) {
-    seg.segment(f.view(), t);
+    Collect v(seg);
+    EXPECT_EQ(seg.segment(f.view(), t, v), f.h) << "all rows are read";
     const std::vector<RefComponent> ref = reference_components(f, t);
-    const auto& got = seg.components();
-    ASSERT_EQ(got.size(), ref.size()) << f.w << "x" << f.h << " at " << t;
-    std::vector<Run> order;
-    std::vector<int> index;
+    ASSERT_EQ(v.got.size(), ref.size()) << f.w << "x" << f.h << " at " << t;
     for (std::size_t k = 0; k < ref.size(); ++k) {
-        const auto& g = got[k];
+        const auto& g = v.got[k];
         const RefComponent& r = ref[k];
         // Integer sums: equal whatever the order they were added in.
         EXPECT_EQ(g.m.n, r.m.n);
@@ -136,34 +158,25 @@ void expect_reference(const Frame<Pixel>& f, int t, DarkSegments& seg) {
         EXPECT_EQ(g.max_x, r.max_x);
         EXPECT_EQ(g.min_y, r.min_y);
         EXPECT_EQ(g.max_y, r.max_y);
-        std::size_t runs = 0;
-        double n = 0;
-        seg.for_each_run(g, [&](const Run& run) {
-            ++runs;
-            n += run.x1 - run.x0 + 1;
-        });
-        EXPECT_EQ(n, r.m.n);
+        EXPECT_TRUE(v.roots_agree[k]);
         // The fill starts at the first pixel of the segment in raster order.
-        int sx = -1;
-        seg.for_each_run(g, [&](const Run& run) {
-            if (sx < 0) sx = run.x0;
-        });
-        order.clear();
-        index.clear();
-        seg.append_fill_order(g, order, index);
-        ASSERT_EQ(index.size(), order.size());
-        const std::vector<Run> want = reference_fill_order(f, t, sx, g.min_y);
+        const Run& first = seg.run(g.first_run);
+        EXPECT_EQ(first.y, g.min_y);
+        const std::vector<Run> want = reference_fill_order(f, t, first.x0, first.y);
+        const std::vector<Run>& order = v.order[k];
         ASSERT_EQ(order.size(), want.size());
-        EXPECT_EQ(order.size(), runs);
+        ASSERT_EQ(v.index[k].size(), order.size());
+        double n = 0;
         for (std::size_t i = 0; i < want.size(); ++i) {
             EXPECT_EQ(order[i].y, want[i].y);
             EXPECT_EQ(order[i].x0, want[i].x0);
             EXPECT_EQ(order[i].x1, want[i].x1);
-            // The index names the same run, of this component.
-            EXPECT_EQ(seg.run(index[i]).x0, order[i].x0);
-            EXPECT_EQ(seg.run(index[i]).y, order[i].y);
-            EXPECT_EQ(seg.root(index[i]), g.first_run);
+            // The index names the same run.
+            EXPECT_EQ(seg.run(v.index[k][i]).x0, order[i].x0);
+            EXPECT_EQ(seg.run(v.index[k][i]).y, order[i].y);
+            n += order[i].x1 - order[i].x0 + 1;
         }
+        EXPECT_EQ(n, r.m.n);
     }
 }
 
@@ -186,10 +199,11 @@ TEST(DarkSegments, SixteenBitPixelsSegmentAsEightBitOnes) {
         const Frame<std::uint8_t> f8 = random_frame<std::uint8_t>(150, 60, seed, 1);
         const Frame<std::uint16_t> f16 = random_frame<std::uint16_t>(150, 60, seed, 256);
         expect_reference(f16, 100 * 256, seg16);
-        seg8.segment(f8.view(), 100);
-        ASSERT_EQ(seg8.components().size(), seg16.components().size());
-        for (std::size_t k = 0; k < seg8.components().size(); ++k)
-            EXPECT_EQ(seg8.components()[k].m.sxy, seg16.components()[k].m.sxy);
+        Collect v8(seg8), v16(seg16);
+        seg8.segment(f8.view(), 100, v8);
+        seg16.segment(f16.view(), 100 * 256, v16);
+        ASSERT_EQ(v8.got.size(), v16.got.size());
+        for (std::size_t k = 0; k < v8.got.size(); ++k) EXPECT_EQ(v8.got[k].m.sxy, v16.got[k].m.sxy);
     }
 }
 
@@ -197,11 +211,27 @@ TEST(DarkSegments, SixteenBitPixelsSegmentAsEightBitOnes) {
 TEST(DarkSegments, EmptyAndFullFrames) {
     Frame<std::uint8_t> f{100, 20, std::vector<std::uint8_t>(2000, 50)};
     DarkSegments seg;
-    seg.segment(f.view(), 50);
-    EXPECT_TRUE(seg.components().empty());
-    seg.segment(f.view(), 51);
-    ASSERT_EQ(seg.components().size(), 1u);
-    EXPECT_EQ(seg.components()[0].m.n, 2000);
-    EXPECT_EQ(seg.components()[0].value_sum, 2000u * 50);
-    EXPECT_EQ(seg.runs(), 20u);
+    Collect none(seg);
+    seg.segment(f.view(), 50, none);
+    EXPECT_TRUE(none.got.empty());
+    Collect all(seg);
+    seg.segment(f.view(), 51, all);
+    ASSERT_EQ(all.got.size(), 1u);
+    EXPECT_EQ(all.got[0].m.n, 2000);
+    EXPECT_EQ(all.got[0].value_sum, 2000u * 50);
+    EXPECT_EQ(all.order[0].size(), 20u);
+}
+
+// A pass that has what it wants stops reading: segments are handed on as soon as the sweep has
+// passed them, so after the second of a column of dots the rows below are never read.
+TEST(DarkSegments, AVisitorThatStopsEndsTheSweep) {
+    Frame<std::uint8_t> f{50, 100, std::vector<std::uint8_t>(5000, 200)};
+    for (int y = 5; y < 100; y += 10) f.px[static_cast<std::size_t>(y) * 50 + 20] = 10;  // dots at rows 5, 15, ...
+    DarkSegments seg;
+    Collect v(seg);
+    v.stop_after = 2;
+    const int rows = seg.segment(f.view(), 100, v);
+    ASSERT_EQ(v.got.size(), 2u);
+    EXPECT_EQ(v.got[1].min_y, 15);
+    EXPECT_EQ(rows, 17) << "the dot of row 15 is complete once row 16 is read";
 }
