@@ -49,6 +49,35 @@ std::uint64_t pixel_sum(const Pixel* row, int x0, int x1) {
 
 }  // namespace
 
+void DarkSegments::Slot::add(const Run& r, std::uint64_t sum) {
+    const std::int64_t a = r.x0, b = r.x1, y = r.y, len = b - a + 1;
+    const std::int64_t sum_x = len * (a + b) / 2;  // len * (a + b) is even
+    n += len;
+    sx += sum_x;
+    sy += len * y;
+    sxx += (b * (b + 1) * (2 * b + 1) - (a - 1) * a * (2 * a - 1)) / 6;
+    sxy += sum_x * y;
+    syy += len * y * y;
+    value_sum += sum;
+    min_x = std::min(min_x, r.x0);
+    max_x = std::max(max_x, r.x1);
+    max_y = std::max(max_y, r.y);
+}
+
+void DarkSegments::Slot::absorb(const Slot& o) {
+    n += o.n;
+    sx += o.sx;
+    sy += o.sy;
+    sxx += o.sxx;
+    sxy += o.sxy;
+    syy += o.syy;
+    value_sum += o.value_sum;
+    min_x = std::min(min_x, o.min_x);
+    max_x = std::max(max_x, o.max_x);
+    min_y = std::min(min_y, o.min_y);
+    max_y = std::max(max_y, o.max_y);
+}
+
 // Joins run j of the current row with run i of the row above, which it overlaps.
 void DarkSegments::join(int i, int j) {
     const int a = find(i), b = find(j);
@@ -61,18 +90,12 @@ void DarkSegments::join(int i, int j) {
     // have runs in the row above, so neither has been handed on.
     const int win = std::min(a, b), lose = std::max(a, b);
     parent_[lose] = win;
-    Component& w = slots_[slot_[win]].c;
-    const Component& l = slots_[slot_[lose]].c;
-    w.m += l.m;
-    w.min_x = std::min(w.min_x, l.min_x);
-    w.max_x = std::max(w.max_x, l.max_x);
-    w.min_y = std::min(w.min_y, l.min_y);
-    w.max_y = std::max(w.max_y, l.max_y);
-    w.value_sum += l.value_sum;
+    slots_[slot_[win]].absorb(slots_[slot_[lose]]);
 }
 
 // Row y's runs are in: joins them with row y - 1 and adds each to its segment, or opens one.
-void DarkSegments::open_row(int y) {
+// Returns the first run of the first segment still open (one with a run in row y).
+int DarkSegments::open_row(int y) {
     const int b_begin = row_start_[y], b_end = static_cast<int>(runs_.size());
     if (y > 0) {
         const int a_begin = row_start_[y - 1], a_end = row_start_[y];
@@ -87,30 +110,25 @@ void DarkSegments::open_row(int y) {
         for (int j = b_begin; j < b_end; ++j)
             for (int i = above_[j]; i < a_end && runs_[i].x0 <= runs_[j].x1; ++i) join(i, j);
     }
+    int first_open = std::numeric_limits<int>::max();
     for (int j = b_begin; j < b_end; ++j) {
         const Run& r = runs_[j];
-        const std::uint64_t sum = sums_[j - b_begin];
         const int root = find(j);
+        first_open = std::min(first_open, root);
         if (root == j) {
-            Slot s;
-            s.c.min_x = r.x0;
-            s.c.max_x = r.x1;
-            s.c.min_y = s.c.max_y = y;
-            s.c.value_sum = sum;
-            s.c.first_run = j;
-            s.c.m.add_run(r);
-            s.queued = false;
+            Slot s{};
+            s.min_x = r.x0;
+            s.max_x = r.x1;
+            s.min_y = s.max_y = y;
+            s.first_run = j;
+            s.add(r, sums_[j - b_begin]);
             slot_[j] = static_cast<int>(slots_.size());
             slots_.push_back(s);
             continue;
         }
-        Component& c = slots_[slot_[root]].c;
-        c.min_x = std::min(c.min_x, r.x0);
-        c.max_x = std::max(c.max_x, r.x1);
-        c.max_y = y;
-        c.value_sum += sum;
-        c.m.add_run(r);
+        slots_[slot_[root]].add(r, sums_[j - b_begin]);
     }
+    return first_open;
 }
 
 // The segments with runs in row y - 1 and none in row y are complete: queued in root order.
@@ -118,7 +136,7 @@ void DarkSegments::close_row(int y) {
     for (int i = row_start_[y - 1]; i < row_start_[y]; ++i) {
         const int root = find(i);
         Slot& s = slots_[slot_[root]];
-        if (s.c.max_y == y - 1 && !s.queued) {
+        if (s.max_y == y - 1 && !s.queued) {
             s.queued = true;
             ready_.push_back(root);
             std::push_heap(ready_.begin(), ready_.end(), std::greater<int>());
@@ -133,7 +151,21 @@ bool DarkSegments::emit_before(int limit, Visitor& v) {
         std::pop_heap(ready_.begin(), ready_.end(), std::greater<int>());
         const int root = ready_.back();
         ready_.pop_back();
-        if (!v.visit(slots_[slot_[root]].c)) return false;
+        const Slot& s = slots_[slot_[root]];
+        Component c;
+        c.m.n = static_cast<double>(s.n);
+        c.m.sx = static_cast<double>(s.sx);
+        c.m.sy = static_cast<double>(s.sy);
+        c.m.sxx = static_cast<double>(s.sxx);
+        c.m.sxy = static_cast<double>(s.sxy);
+        c.m.syy = static_cast<double>(s.syy);
+        c.min_x = s.min_x;
+        c.max_x = s.max_x;
+        c.min_y = s.min_y;
+        c.max_y = s.max_y;
+        c.value_sum = s.value_sum;
+        c.first_run = s.first_run;
+        if (!v.visit(c)) return false;
     }
     return true;
 }
@@ -196,11 +228,9 @@ int DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold, Visitor
         }
         if (open >= 0) add(open, w - 1);
         row_start_[y + 1] = static_cast<int>(runs_.size());
-        open_row(y);
+        const int first_open = open_row(y);
         if (y == 0) continue;
         close_row(y);
-        int first_open = std::numeric_limits<int>::max();
-        for (int j = row_start_[y]; j < row_start_[y + 1]; ++j) first_open = std::min(first_open, find(j));
         if (!emit_before(first_open, v)) return y + 1;
     }
     if (h > 0) {

@@ -65,9 +65,15 @@ public:
     std::size_t component_capacity() const { return slots_.capacity(); }
 
 private:
+    // A segment while the sweep builds it. The moments are summed in integers, which a double
+    // holds exactly at any frame size (< 2^53), so they convert to the fill's sums bit for bit.
     struct Slot {
-        Component c;
+        std::int64_t n, sx, sy, sxx, sxy, syy;
+        std::uint64_t value_sum;
+        int min_x, max_x, min_y, max_y, first_run;
         bool queued;  // closed, waiting for the segments before it
+        void add(const Run& r, std::uint64_t sum);
+        void absorb(const Slot& o);
     };
 
     int find(int k) {
@@ -78,7 +84,7 @@ private:
         return k;
     }
     void join(int above, int run);
-    void open_row(int y);
+    int open_row(int y);
     void close_row(int y);
     bool emit_before(int limit, Visitor& v);
 

@@ -94,7 +94,7 @@ struct DetectorParams {
     // marker). When a dark segment fails as a ring, each hole of it is tried as the white
     // centre, with the ring inside the outer edge found on rays from it. Finds a marker whose
     // ring runs into a worker's body in the first frame of a shot; makes a full-frame search
-    // about 1.6 times as costly (docs/evaluation.md, Speed).
+    // about 2.5 times as costly (docs/evaluation.md, Speed).
     bool split_touching_rings = true;
     // A split ring whose neighbour also covers part of the white centre is verified from its
     // fitted outer edge, the code and the print where that edge was seen
