@@ -117,8 +117,9 @@ struct DetectorParams {
     // search costs one pass over the image.
     int threshold_attempts = 4;
     // Threads a full-frame search runs its threshold passes on (0: one per core), at most
-    // threshold_attempts. The result is the same for any number; each thread beyond the first
-    // keeps its own label image (one byte per pixel).
+    // threshold_attempts. The result is the same for any number; each thread keeps its own
+    // scratch: a label image (one byte per pixel) and the full-frame segmentation's run store
+    // (about three bytes per pixel; docs/method.md).
     int threads = 0;
     // A tracked marker is first searched in a window of this many outer radii around its last
     // position before the whole frame is scanned. 1..100.
