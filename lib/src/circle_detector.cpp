@@ -998,13 +998,9 @@ struct Scanner {
                 : s(s), img(img), any(any), thr(thr), wanted(wanted) {}
             bool visit(const detail::DarkSegments::Component& c) override {
                 if ((++count & 1023) == 0 && s.overtaken()) return false;
-                s.stats.pixels_filled += static_cast<std::int64_t>(c.m.n);
+                s.stats.pixels_filled += static_cast<std::int64_t>(c.seg.m.n);
                 Fill<Pixel> ring;
-                ring.seg.m = c.m;
-                ring.seg.min_x = c.min_x;
-                ring.seg.max_x = c.max_x;
-                ring.seg.min_y = c.min_y;
-                ring.seg.max_y = c.max_y;
+                ring.seg = c.seg;
                 ring.value_sum = static_cast<double>(c.value_sum);
                 const std::size_t mark = s.runs.size();
                 ring.seg.run_begin = ring.seg.run_end = mark;  // a split takes them from ring_component

@@ -50,32 +50,23 @@ std::uint64_t pixel_sum(const Pixel* row, int x0, int x1) {
 }  // namespace
 
 void DarkSegments::Slot::add(const Run& r, std::uint64_t sum) {
-    const std::int64_t a = r.x0, b = r.x1, y = r.y, len = b - a + 1;
-    const std::int64_t sum_x = len * (a + b) / 2;  // len * (a + b) is even
-    n += len;
-    sx += sum_x;
-    sy += len * y;
-    sxx += (b * (b + 1) * (2 * b + 1) - (a - 1) * a * (2 * a - 1)) / 6;
-    sxy += sum_x * y;
-    syy += len * y * y;
-    value_sum += sum;
-    min_x = std::min(min_x, r.x0);
-    max_x = std::max(max_x, r.x1);
-    max_y = std::max(max_y, r.y);
+    Segment& g = c.seg;
+    g.m.add_run(r);
+    g.min_x = std::min(g.min_x, r.x0);
+    g.max_x = std::max(g.max_x, r.x1);
+    g.max_y = std::max(g.max_y, r.y);
+    c.value_sum += sum;
 }
 
 void DarkSegments::Slot::absorb(const Slot& o) {
-    n += o.n;
-    sx += o.sx;
-    sy += o.sy;
-    sxx += o.sxx;
-    sxy += o.sxy;
-    syy += o.syy;
-    value_sum += o.value_sum;
-    min_x = std::min(min_x, o.min_x);
-    max_x = std::max(max_x, o.max_x);
-    min_y = std::min(min_y, o.min_y);
-    max_y = std::max(max_y, o.max_y);
+    Segment& g = c.seg;
+    const Segment& h = o.c.seg;
+    g.m += h.m;
+    g.min_x = std::min(g.min_x, h.min_x);
+    g.max_x = std::max(g.max_x, h.max_x);
+    g.min_y = std::min(g.min_y, h.min_y);
+    g.max_y = std::max(g.max_y, h.max_y);
+    c.value_sum += o.c.value_sum;
 }
 
 // Joins run j of the current row with run i of the row above, which it overlaps.
@@ -117,10 +108,10 @@ int DarkSegments::open_row(int y) {
         first_open = std::min(first_open, root);
         if (root == j) {
             Slot s{};
-            s.min_x = r.x0;
-            s.max_x = r.x1;
-            s.min_y = s.max_y = y;
-            s.first_run = j;
+            s.c.seg.min_x = r.x0;
+            s.c.seg.max_x = r.x1;
+            s.c.seg.min_y = s.c.seg.max_y = y;
+            s.c.first_run = j;
             s.add(r, sums_[j - b_begin]);
             slot_[j] = static_cast<int>(slots_.size());
             slots_.push_back(s);
@@ -136,7 +127,7 @@ void DarkSegments::close_row(int y) {
     for (int i = row_start_[y - 1]; i < row_start_[y]; ++i) {
         const int root = find(i);
         Slot& s = slots_[slot_[root]];
-        if (s.max_y == y - 1 && !s.queued) {
+        if (s.c.seg.max_y == y - 1 && !s.queued) {
             s.queued = true;
             ready_.push_back(root);
             std::push_heap(ready_.begin(), ready_.end(), std::greater<int>());
@@ -151,21 +142,7 @@ bool DarkSegments::emit_before(int limit, Visitor& v) {
         std::pop_heap(ready_.begin(), ready_.end(), std::greater<int>());
         const int root = ready_.back();
         ready_.pop_back();
-        const Slot& s = slots_[slot_[root]];
-        Component c;
-        c.m.n = static_cast<double>(s.n);
-        c.m.sx = static_cast<double>(s.sx);
-        c.m.sy = static_cast<double>(s.sy);
-        c.m.sxx = static_cast<double>(s.sxx);
-        c.m.sxy = static_cast<double>(s.sxy);
-        c.m.syy = static_cast<double>(s.syy);
-        c.min_x = s.min_x;
-        c.max_x = s.max_x;
-        c.min_y = s.min_y;
-        c.max_y = s.max_y;
-        c.value_sum = s.value_sum;
-        c.first_run = s.first_run;
-        if (!v.visit(c)) return false;
+        if (!v.visit(slots_[slot_[root]].c)) return false;
     }
     return true;
 }

@@ -25,10 +25,9 @@ namespace whycomb::detail {
 class DarkSegments {
 public:
     struct Component {
-        Moments m;
-        int min_x, max_x, min_y, max_y;  // inclusive bounding box
-        std::uint64_t value_sum;          // sum of the pixel values
-        int first_run;                    // index of its first run (its first pixel in raster order)
+        Segment seg;              // moments and bounding box (its run range is not used here)
+        std::uint64_t value_sum;  // sum of the pixel values
+        int first_run;            // index of its first run (its first pixel in raster order)
     };
 
     // Receives each segment; returns false to end the sweep there.
@@ -65,12 +64,10 @@ public:
     std::size_t component_capacity() const { return slots_.capacity(); }
 
 private:
-    // A segment while the sweep builds it. The moments are summed in integers, which a double
-    // holds exactly at any frame size (< 2^53), so they convert to the fill's sums bit for bit.
+    // A segment while the sweep builds it. Its moments are sums of integers, exact in a
+    // double at any frame size (< 2^53), so they equal the fill's in any order of the runs.
     struct Slot {
-        std::int64_t n, sx, sy, sxx, sxy, syy;
-        std::uint64_t value_sum;
-        int min_x, max_x, min_y, max_y, first_run;
+        Component c;
         bool queued;  // closed, waiting for the segments before it
         void add(const Run& r, std::uint64_t sum);
         void absorb(const Slot& o);

@@ -147,21 +147,21 @@ void expect_reference(const Frame<Pixel>& f, int t, DarkSegments& seg) {
         const auto& g = v.got[k];
         const RefComponent& r = ref[k];
         // Integer sums: equal whatever the order they were added in.
-        EXPECT_EQ(g.m.n, r.m.n);
-        EXPECT_EQ(g.m.sx, r.m.sx);
-        EXPECT_EQ(g.m.sy, r.m.sy);
-        EXPECT_EQ(g.m.sxx, r.m.sxx);
-        EXPECT_EQ(g.m.sxy, r.m.sxy);
-        EXPECT_EQ(g.m.syy, r.m.syy);
+        EXPECT_EQ(g.seg.m.n, r.m.n);
+        EXPECT_EQ(g.seg.m.sx, r.m.sx);
+        EXPECT_EQ(g.seg.m.sy, r.m.sy);
+        EXPECT_EQ(g.seg.m.sxx, r.m.sxx);
+        EXPECT_EQ(g.seg.m.sxy, r.m.sxy);
+        EXPECT_EQ(g.seg.m.syy, r.m.syy);
         EXPECT_EQ(g.value_sum, r.value_sum);
-        EXPECT_EQ(g.min_x, r.min_x);
-        EXPECT_EQ(g.max_x, r.max_x);
-        EXPECT_EQ(g.min_y, r.min_y);
-        EXPECT_EQ(g.max_y, r.max_y);
+        EXPECT_EQ(g.seg.min_x, r.min_x);
+        EXPECT_EQ(g.seg.max_x, r.max_x);
+        EXPECT_EQ(g.seg.min_y, r.min_y);
+        EXPECT_EQ(g.seg.max_y, r.max_y);
         EXPECT_TRUE(v.roots_agree[k]);
         // The fill starts at the first pixel of the segment in raster order.
         const Run& first = seg.run(g.first_run);
-        EXPECT_EQ(first.y, g.min_y);
+        EXPECT_EQ(first.y, g.seg.min_y);
         const std::vector<Run> want = reference_fill_order(f, t, first.x0, first.y);
         const std::vector<Run>& order = v.order[k];
         ASSERT_EQ(order.size(), want.size());
@@ -203,7 +203,7 @@ TEST(DarkSegments, SixteenBitPixelsSegmentAsEightBitOnes) {
         seg8.segment(f8.view(), 100, v8);
         seg16.segment(f16.view(), 100 * 256, v16);
         ASSERT_EQ(v8.got.size(), v16.got.size());
-        for (std::size_t k = 0; k < v8.got.size(); ++k) EXPECT_EQ(v8.got[k].m.sxy, v16.got[k].m.sxy);
+        for (std::size_t k = 0; k < v8.got.size(); ++k) EXPECT_EQ(v8.got[k].seg.m.sxy, v16.got[k].seg.m.sxy);
     }
 }
 
@@ -217,7 +217,7 @@ TEST(DarkSegments, EmptyAndFullFrames) {
     Collect all(seg);
     seg.segment(f.view(), 51, all);
     ASSERT_EQ(all.got.size(), 1u);
-    EXPECT_EQ(all.got[0].m.n, 2000);
+    EXPECT_EQ(all.got[0].seg.m.n, 2000);
     EXPECT_EQ(all.got[0].value_sum, 2000u * 50);
     EXPECT_EQ(all.order[0].size(), 20u);
 }
@@ -232,6 +232,6 @@ TEST(DarkSegments, AVisitorThatStopsEndsTheSweep) {
     v.stop_after = 2;
     const int rows = seg.segment(f.view(), 100, v);
     ASSERT_EQ(v.got.size(), 2u);
-    EXPECT_EQ(v.got[1].min_y, 15);
+    EXPECT_EQ(v.got[1].seg.min_y, 15);
     EXPECT_EQ(rows, 17) << "the dot of row 15 is complete once row 16 is read";
 }
