@@ -164,7 +164,7 @@ int DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold, Visitor
     below_.clear();
     slots_.clear();
     ready_.clear();
-    row_start_.assign(static_cast<std::size_t>(h) + 1, 0);
+    row_start_.resize(static_cast<std::size_t>(h) + 1);  // each entry is set as its row is read
 
     for (int y = 0; y < h; ++y) {
         row_start_[y] = static_cast<int>(runs_.size());
