@@ -128,6 +128,7 @@ enum {
     PROP_MAX_RADIUS,
     PROP_THRESHOLD_ATTEMPTS,
     PROP_THREADS,
+    PROP_SEARCH_BANDS,  // the last of the tracker's parameters
     PROP_OVERLAY,
     PROP_OVERLAY_TRAIL,
     PROP_POST_MESSAGES,
@@ -248,6 +249,9 @@ void gst_whycomb_set_property(GObject* object, guint prop_id, const GValue* valu
             case PROP_THREADS:
                 p.detector.threads = g_value_get_int(value);
                 break;
+            case PROP_SEARCH_BANDS:
+                p.search_bands = g_value_get_int(value);
+                break;
             case PROP_OVERLAY:
                 overlay = g_value_get_boolean(value);
                 toggle_overlay = overlay != s.overlay;
@@ -272,7 +276,7 @@ void gst_whycomb_set_property(GObject* object, guint prop_id, const GValue* valu
                 G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
                 return;
         }
-        if (prop_id <= PROP_THREADS) st.params_changed = true;
+        if (prop_id <= PROP_SEARCH_BANDS) st.params_changed = true;
     }
     if (toggle_overlay) {
         // Off: passthrough, frames mapped read-only. On: in place, frames mapped for writing.
@@ -341,6 +345,9 @@ void gst_whycomb_get_property(GObject* object, guint prop_id, GValue* value, GPa
             break;
         case PROP_THREADS:
             g_value_set_int(value, p.detector.threads);
+            break;
+        case PROP_SEARCH_BANDS:
+            g_value_set_int(value, p.search_bands);
             break;
         case PROP_OVERLAY:
             g_value_set_boolean(value, s.overlay);
@@ -813,6 +820,17 @@ void install_properties(GObjectClass* gobject_class) {
             "a frame without the marker takes. Each thread beyond the first keeps a label image "
             "of one byte per pixel",
             0, 64, d.detector.threads, kLive));
+    g_object_class_install_property(
+        gobject_class, PROP_SEARCH_BANDS,
+        g_param_spec_int(
+            "search-bands", "Search bands",
+            "A full-frame search (marker lost, or missed where expected) reads one of this many "
+            "overlapping bands of rows per frame, in turn, instead of the whole frame: such a frame "
+            "costs about 2/(search-bands+1) of a full search, so a live high-resolution camera "
+            "keeps its frame rate while the queen is out of view, and she is found within "
+            "search-bands frames of coming back. A marker more than height/(search-bands+1) px "
+            "across may be missed. 1 = the whole frame every frame",
+            1, whycomb::kMaxSearchBands, d.search_bands, kLive));
     g_object_class_install_property(
         gobject_class, PROP_OVERLAY,
         g_param_spec_boolean(

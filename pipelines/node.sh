@@ -17,7 +17,8 @@ usage: $(basename "$0") -r HOST:PORT [-c CAMERA | -i FRAMES] [-n N] [-f FPS] [-t
   -n N          stop after N frames (default: run until Ctrl-C)
   -f FPS        frame rate: the camera's AcquisitionFrameRate, or the pace of -i (default 10)
   -t CSV        also write the sidecar CSV here
-  after --      whycomb properties, e.g. -- target-id=3 min-radius=8
+  after --      whycomb properties, e.g. -- target-id=3 min-radius=8;
+                at 12 Mpx, search-bands=8 keeps the camera's rate while the queen is lost
 
 SRT resends lost packets within its latency (120 ms by default), so the recorder gets every
 record but those still in flight when the node stops.

@@ -120,6 +120,7 @@ struct Scanner {
     // While scan_frame examines a segment: the segment, and for the ring split, each of its
     // runs' index in `segments` beside their copies in `runs`.
     const detail::DarkSegments::Component* ring_component = nullptr;
+    int rows_begin = 0, rows_end = 0;  // the rows a full-frame pass reads
     std::vector<int> ring_index;
 
     // Set during a full-frame search that the caller lets split rings (the only search that
@@ -1013,7 +1014,7 @@ struct Scanner {
                 return ++got < wanted;  // enough: the rest of the frame is not read
             }
         } examiner(*this, img, any, thr, wanted);
-        const int rows = segments.segment(img, thr, examiner);
+        const int rows = segments.segment(img, thr, examiner, rows_begin, rows_end);
         stats.pixels_classified += static_cast<std::int64_t>(W) * rows;
         return examiner.got;
     }
@@ -1068,6 +1069,7 @@ struct CircleDetector::Impl {
     DetectorParams p;
     Scanner main;  // local searches, a sweep on one thread, and the merged result
     int global_threshold = -1;  // -1: not yet known
+    RowBand rows;               // of this call's full-frame passes, within the frame
     int sweep_index = 0;
     PixelFormat last_format = PixelFormat::Gray8;
 
@@ -1157,9 +1159,12 @@ struct CircleDetector::Impl {
                   int wanted) {
         ++s.stats.full_frame_passes;
         s.splitting = split_rings;
+        s.rows_begin = rows.begin;
+        s.rows_end = rows.end;
         const int step = s.full_step();
         const int got = step == 1 ? s.scan_frame(img, any, thr, wanted)
-                                  : s.scan(img, any, thr, Box{0, 0, s.W - 1, s.H - 1}, step, false, 0, 0, 0, wanted);
+                                  : s.scan(img, any, thr, Box{0, rows.begin, s.W - 1, rows.end - 1}, step, false, 0, 0,
+                                           0, wanted);
         s.splitting = false;
         return got;
     }
@@ -1435,13 +1440,16 @@ void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint
 
 void CircleDetector::detect(const ImageView& image, const std::vector<SearchHint>& hints,
                             std::vector<Detection>& out, bool full_frame, int max_passes, bool split_rings,
-                            int marker_threshold) {
+                            int marker_threshold, RowBand rows) {
     Impl& m = *impl_;
     m.main.stats.clear();
     m.main.found.clear();
     out.clear();
     if (image.empty() || image.width < 3 || image.height < 3) return;
     m.prepare(image.width, image.height, image.format);
+    m.rows.end = rows.end < 0 ? image.height : std::min(rows.end, image.height);
+    m.rows.begin = std::clamp(rows.begin, 0, m.rows.end);
+    if (m.rows.begin == m.rows.end) full_frame = false;  // no row to read
     max_passes = std::max(1, max_passes);
     if (image.format == PixelFormat::Gray8)
         m.detect(image.as8(), image, hints, full_frame, max_passes, split_rings, marker_threshold);

@@ -87,9 +87,9 @@ void DarkSegments::join(int i, int j) {
 // Row y's runs are in: joins them with row y - 1 and adds each to its segment, or opens one.
 // Returns the first run of the first segment still open (one with a run in row y).
 int DarkSegments::open_row(int y) {
-    const int b_begin = row_start_[y], b_end = static_cast<int>(runs_.size());
-    if (y > 0) {
-        const int a_begin = row_start_[y - 1], a_end = row_start_[y];
+    const int b_begin = row_start(y), b_end = static_cast<int>(runs_.size());
+    if (y > y_begin_) {
+        const int a_begin = row_start(y - 1), a_end = row_start(y);
         for (int i = a_begin, j = b_begin; j < b_end; ++j) {  // row y's first candidates above
             while (i < a_end && runs_[i].x1 < runs_[j].x0) ++i;
             above_[j] = i;
@@ -124,7 +124,7 @@ int DarkSegments::open_row(int y) {
 
 // The segments with runs in row y - 1 and none in row y are complete: queued in root order.
 void DarkSegments::close_row(int y) {
-    for (int i = row_start_[y - 1]; i < row_start_[y]; ++i) {
+    for (int i = row_start(y - 1); i < row_start(y); ++i) {
         const int root = find(i);
         Slot& s = slots_[slot_[root]];
         if (s.c.seg.max_y == y - 1 && !s.queued) {
@@ -148,9 +148,13 @@ bool DarkSegments::emit_before(int limit, Visitor& v) {
 }
 
 template <class Pixel>
-int DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold, Visitor& v) {
-    const int w = image.width, h = image.height;
-    height_ = h;
+int DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold, Visitor& v, int y_begin, int y_end) {
+    const int w = image.width;
+    if (y_end < 0 || y_end > image.height) y_end = image.height;
+    y_begin = std::clamp(y_begin, 0, y_end);
+    y_begin_ = y_begin;
+    y_end_ = y_end;
+    const int h = image.height;  // the room below is the whole frame's, whatever the band
     // Room for a run per 16 pixels from the first frame on (a hive frame has one per 27 at its
     // worst threshold), so that a later pass at a new threshold does not grow it mid-track.
     const std::size_t room = static_cast<std::size_t>(w) * h / 16 + 64;
@@ -164,10 +168,10 @@ int DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold, Visitor
     below_.clear();
     slots_.clear();
     ready_.clear();
-    row_start_.resize(static_cast<std::size_t>(h) + 1);  // each entry is set as its row is read
+    row_start_.resize(static_cast<std::size_t>(y_end - y_begin) + 1);  // each entry is set as its row is read
 
-    for (int y = 0; y < h; ++y) {
-        row_start_[y] = static_cast<int>(runs_.size());
+    for (int y = y_begin; y < y_end; ++y) {
+        row_start_[y - y_begin] = static_cast<int>(runs_.size());
         sums_.clear();
         const Pixel* row = image.row(y);
         const auto add = [&](int x0, int x1) {
@@ -204,17 +208,17 @@ int DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold, Visitor
             }
         }
         if (open >= 0) add(open, w - 1);
-        row_start_[y + 1] = static_cast<int>(runs_.size());
+        row_start_[y + 1 - y_begin] = static_cast<int>(runs_.size());
         const int first_open = open_row(y);
-        if (y == 0) continue;
+        if (y == y_begin) continue;
         close_row(y);
-        if (!emit_before(first_open, v)) return y + 1;
+        if (!emit_before(first_open, v)) return y + 1 - y_begin;
     }
-    if (h > 0) {
-        close_row(h);  // the segments reaching the last row
+    if (y_end > y_begin) {
+        close_row(y_end);  // the segments reaching the last row
         emit_before(std::numeric_limits<int>::max(), v);
     }
-    return h;
+    return y_end - y_begin;
 }
 
 void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out, std::vector<int>& index) {
@@ -239,8 +243,8 @@ void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out, 
         const Run cur = runs_[k];
         stack_.pop_back();
         for (int ny = cur.y - 1; ny <= cur.y + 1; ny += 2) {
-            if (ny < 0 || ny >= height_) continue;
-            const int end = row_start_[ny + 1];
+            if (ny < y_begin_ || ny >= y_end_) continue;
+            const int end = row_start(ny + 1);
             for (int j = ny < cur.y ? above_[k] : below_[k]; j < end && runs_[j].x0 <= cur.x1; ++j)
                 if (taken_[j] != call_) take(j);
         }
@@ -258,7 +262,7 @@ void DarkSegments::reserve(std::size_t runs, std::size_t components) {
     ready_.reserve(components);
 }
 
-template int DarkSegments::segment(const ImageViewT<std::uint8_t>&, int, Visitor&);
-template int DarkSegments::segment(const ImageViewT<std::uint16_t>&, int, Visitor&);
+template int DarkSegments::segment(const ImageViewT<std::uint8_t>&, int, Visitor&, int, int);
+template int DarkSegments::segment(const ImageViewT<std::uint16_t>&, int, Visitor&, int, int);
 
 }  // namespace whycomb::detail

@@ -38,11 +38,13 @@ public:
         ~Visitor() = default;
     };
 
-    // Segments `image` (pixels < threshold are dark), handing each segment to `v` in raster
-    // order of its first pixel. Scratch is kept between calls and grows by doubling, so a frame
-    // like the last allocates nothing. Returns the number of rows read.
+    // Segments rows y_begin .. y_end - 1 of `image` (pixels < threshold are dark; y_end -1 =
+    // the last row), handing each segment to `v` in raster order of its first pixel. A band of
+    // rows is segmented as if it were the whole image, in the image's coordinates. Scratch is
+    // kept between calls and has room for the whole image from the first, so a frame like the
+    // last allocates nothing. Returns the number of rows read.
     template <class Pixel>
-    int segment(const ImageViewT<Pixel>& image, int threshold, Visitor& v);
+    int segment(const ImageViewT<Pixel>& image, int threshold, Visitor& v, int y_begin = 0, int y_end = -1);
 
     // For the segment being visited: its runs appended to `out` in the order the detector's
     // span fill, started at its first pixel, takes them (its ring split walks them in that
@@ -55,7 +57,7 @@ public:
     int root(int k) { return find(k); }
     // Run k, and the end of the runs of its row (the runs of a row go left to right).
     const Run& run(int k) const { return runs_[k]; }
-    int row_end(int k) const { return row_start_[runs_[k].y + 1]; }
+    int row_end(int k) const { return row_start(runs_[k].y + 1); }
 
     // Room for this many runs and segments (the detector shares the largest need among its
     // threads' scanners, so that no pass allocates in a later frame).
@@ -80,15 +82,16 @@ private:
         }
         return k;
     }
+    int row_start(int y) const { return row_start_[y - y_begin_]; }
     void join(int above, int run);
     int open_row(int y);
     void close_row(int y);
     bool emit_before(int limit, Visitor& v);
 
-    int height_ = 0;
+    int y_begin_ = 0, y_end_ = 0;         // the rows of the last segment() call
     std::vector<Run> runs_;               // raster order
     std::vector<std::uint64_t> sums_;     // pixel sum of each run of the current row
-    std::vector<int> row_start_;          // first run of each row; height + 1 entries
+    std::vector<int> row_start_;          // first run of each row from y_begin_; one more entry
     std::vector<int> parent_;             // union-find over runs; a root is its set's first run
     std::vector<int> slot_;               // a root's segment in slots_, -1 for a run not yet in one
     std::vector<int> above_, below_;      // first run of the row above / below ending at or after x0

@@ -58,6 +58,8 @@ std::string validate(const TrackerParams& p) {
     if (p.lost_after < 0) return "lost_after must be >= 0";
     if (!(p.max_speed >= 0 && p.max_speed <= 100)) return "max_speed must be 0..100 radii per frame";
     if (p.rescan_interval < 0) return "rescan_interval must be >= 0";
+    if (p.search_bands < 1 || p.search_bands > kMaxSearchBands)
+        return "search_bands must be 1.." + std::to_string(kMaxSearchBands);
     if (!(p.min_appearance >= -1 && p.min_appearance <= 1)) return "min_appearance must be -1..1";
     if (!(p.min_rim_step >= 0 && p.min_rim_step <= 2)) return "min_rim_step must be 0..2";
     if (!(p.min_print_span >= 0 && p.min_print_span <= 1)) return "min_print_span must be 0..1";
@@ -112,7 +114,8 @@ struct Tracker::Impl {
     mutable std::vector<Detection> dets;  // this frame's; their appearance is measured on demand
     mutable std::vector<double> lattice_of;  // own_size_lattice() of each, measured on demand
     std::vector<char> used;
-    bool searched_whole_frame = false;  // this frame's detections come from the whole frame
+    bool searched_whole_frame = false;  // this frame's detections come from a full-frame search
+    unsigned band_turn = 0;             // full-frame searches so far, for the band each reads
     std::vector<std::size_t> ranked, standing_out;  // start_tracks()' candidates
 
     explicit Impl(const TrackerParams& params)
@@ -142,6 +145,7 @@ struct Tracker::Impl {
         for (Slot& s : slots) s = Slot{};
         marker_threshold = -1;
         frame = 0;
+        band_turn = 0;
         result = FrameResult{};
     }
 
@@ -379,6 +383,16 @@ struct Tracker::Impl {
     static constexpr int kQuickLookPasses = 2;         // thresholds of the look after a local miss
     static constexpr double kHoldScore = 0.5;           // kernel score that defers a jump a frame
 
+    // The rows this frame's full-frame search reads: band k of n spans rows k H / (n + 1) to
+    // (k + 2) H / (n + 1), half of each overlapping the next, so a marker up to H / (n + 1)
+    // across lies wholly inside one of them.
+    RowBand search_band(int h) const {
+        const int n = p.search_bands;
+        if (n <= 1) return {};
+        const auto k = static_cast<std::int64_t>(band_turn % static_cast<unsigned>(n));
+        return {static_cast<int>(k * h / (n + 1)), static_cast<int>((k + 2) * h / (n + 1))};
+    }
+
     const FrameResult& process(const ImageView& img) {
         if (img.width != width || img.height != height) {
             if (width != 0) reset();
@@ -421,8 +435,9 @@ struct Tracker::Impl {
             // Rings are split from touching workers only to acquire a marker (docs/method.md):
             // while every marker is held, a split detection in a rescan changed which frames a
             // hidden queen was held in, for the worse, and added nothing the kernels lacked.
+            const RowBand band = search_band(img.height);
             detector.detect(img, hints, dets, full, p.detector.threshold_attempts, acquiring,
-                            acquiring && p.method == Method::WhyComb ? marker_threshold : -1);
+                            acquiring && p.method == Method::WhyComb ? marker_threshold : -1, band);
             searched_whole_frame = full;
             // The local search found nothing for a followed marker: it is hidden, or the view was
             // cut or moved and the marker is elsewhere. Look at the whole frame before the kernel
@@ -437,9 +452,10 @@ struct Tracker::Impl {
             }
             if (!full && p.method == Method::WhyComb && missed) {
                 detector.detect(img, hints, dets, true, scene_changed ? p.detector.threshold_attempts : kQuickLookPasses,
-                                scene_changed, scene_changed ? marker_threshold : -1);
+                                scene_changed, scene_changed ? marker_threshold : -1, band);
                 searched_whole_frame = true;
             }
+            if (searched_whole_frame) ++band_turn;
         }
         used.assign(dets.size(), 0);
         lattice_of.assign(dets.size(), NAN);

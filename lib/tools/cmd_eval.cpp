@@ -45,6 +45,7 @@ const char* const kUsage =
     "  --target-id K         follow only the marker with ID K (default 0: any marker)\n"
     "  --threshold PX        precision threshold, px (default 7, as the paper)\n"
     "  --no-progress         no progress bar on stderr\n"
+    "  and the tracking options of `whycomb track --help` (--search-bands N, --max-speed V, ...)\n"
     "%s";
 
 std::vector<Method> parse_methods(const std::string& list) {

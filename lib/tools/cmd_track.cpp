@@ -32,6 +32,9 @@ void usage(std::FILE* f) {
                  "  --lost-after N        frames tracked without a detection before `lost` (default %d)\n"
                  "  --max-speed V         fastest motion of a hidden marker, radii per frame (default %.2f)\n"
                  "  --rescan-interval N   full-frame search every N frames while tracking (default %d, 0 = never)\n"
+                 "  --search-bands N      a full-frame search reads one of N overlapping bands of rows per\n"
+                 "                        frame, in turn (default %d: the whole frame; up to %d): a live\n"
+                 "                        camera keeps its rate while the marker is lost\n"
                  "  --min-appearance A    correlation with the ideal print to start or move a track (default %.2f)\n"
                  "  --min-rim S           sticker-to-thorax step to start or move a track (default %.2f;\n"
                  "                        0 for markers printed on a white sheet)\n"
@@ -41,6 +44,7 @@ void usage(std::FILE* f) {
                  "detector options:\n%s",
                  track_csv_header(), TrackerParams{}.search_window, TrackerParams{}.min_correlation,
                  TrackerParams{}.lost_after, TrackerParams{}.max_speed, TrackerParams{}.rescan_interval,
+                 TrackerParams{}.search_bands, kMaxSearchBands,
                  TrackerParams{}.min_appearance, TrackerParams{}.min_rim_step, TrackerParams{}.min_print_span,
                  detector_option_help().c_str());
 }

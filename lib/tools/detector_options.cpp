@@ -46,7 +46,7 @@ DetectorParams detector_params_from(const Args& a, const DetectorParams& base) {
 
 std::set<std::string> tracker_option_names() {
     auto names = detector_option_names();
-    for (const char* n : {"method", "target-id", "markers", "search-window", "min-correlation", "lost-after", "max-speed", "rescan-interval", "min-appearance", "min-rim", "min-print-span"})
+    for (const char* n : {"method", "target-id", "markers", "search-window", "min-correlation", "lost-after", "max-speed", "rescan-interval", "search-bands", "min-appearance", "min-rim", "min-print-span"})
         names.insert(n);
     return names;
 }
@@ -64,6 +64,7 @@ TrackerParams tracker_params_from(const Args& args) {
     p.lost_after = args.int_value("lost-after", p.lost_after);
     p.max_speed = args.num("max-speed", p.max_speed);
     p.rescan_interval = args.int_value("rescan-interval", p.rescan_interval);
+    p.search_bands = args.int_value("search-bands", p.search_bands);
     p.min_appearance = args.num("min-appearance", p.min_appearance);
     p.min_rim_step = args.num("min-rim", p.min_rim_step);
     p.min_print_span = args.num("min-print-span", p.min_print_span);

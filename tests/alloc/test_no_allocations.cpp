@@ -30,7 +30,8 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 using namespace whycomb;
 
 // `occluded` seed 1, frames 40-100: the queen walks in view (detected) and then under her
-// court (tracked, frames 61-100), with full-frame rescans every 25 frames in between.
+// court (tracked, frames 61-100), with full-frame rescans every 25 frames in between; and the
+// same with the full-frame searches cut into bands of rows (TrackerParams::search_bands).
 TEST(Allocations, NoneWhileTheQueenIsDetectedOrTracked) {
     synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
     cfg.seed = 1;
@@ -38,24 +39,28 @@ TEST(Allocations, NoneWhileTheQueenIsDetectedOrTracked) {
     std::vector<Image8> frames;
     for (int f = 40; f <= 100; ++f) frames.push_back(hive.render(f));
 
-    Tracker tracker;
-    const int warm_up = 10;
-    int detected = 0, tracked = 0;
-    long allocations = 0;
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-        g_allocations = 0;
-        g_counting = i >= warm_up;
-        const FrameResult& r = tracker.process(frames[i].view());
-        g_counting = false;
-        if (i < warm_up) continue;
-        ASSERT_EQ(r.markers.size(), 1u);
-        const TrackState s = r.markers[0].state;
-        detected += s == TrackState::Detected;
-        tracked += s == TrackState::Tracked;
-        EXPECT_EQ(g_allocations, 0) << "frame " << 40 + i << " (" << to_string(s) << ")";
-        allocations += g_allocations;
+    for (const int bands : {1, 4}) {
+        TrackerParams p;
+        p.search_bands = bands;
+        Tracker tracker(p);
+        const int warm_up = 10;
+        int detected = 0, tracked = 0;
+        long allocations = 0;
+        for (std::size_t i = 0; i < frames.size(); ++i) {
+            g_allocations = 0;
+            g_counting = i >= warm_up;
+            const FrameResult& r = tracker.process(frames[i].view());
+            g_counting = false;
+            if (i < warm_up) continue;
+            ASSERT_EQ(r.markers.size(), 1u);
+            const TrackState s = r.markers[0].state;
+            detected += s == TrackState::Detected;
+            tracked += s == TrackState::Tracked;
+            EXPECT_EQ(g_allocations, 0) << "frame " << 40 + i << " (" << to_string(s) << "), bands " << bands;
+            allocations += g_allocations;
+        }
+        EXPECT_GE(detected, 5) << "the test needs frames in which the queen is detected";
+        EXPECT_GE(tracked, 20) << "the test needs frames in which she is tracked under the workers";
+        EXPECT_EQ(allocations, 0) << "bands " << bands;
     }
-    EXPECT_GE(detected, 5) << "the test needs frames in which the queen is detected";
-    EXPECT_GE(tracked, 20) << "the test needs frames in which she is tracked under the workers";
-    EXPECT_EQ(allocations, 0);
 }

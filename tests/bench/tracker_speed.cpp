@@ -138,5 +138,29 @@ int main(int argc, char** argv) {
                     threads, threads > 1 ? "s" : "", lost_ms,
                     static_cast<long long>(tracker.detector_stats().pixels_classified));
     }
+    // The same with the search cut into bands of rows (TrackerParams::search_bands), each frame
+    // reading one: the mean over a round of the bands and its slowest frame (a live camera's
+    // budget); the pixel count is the last band's.
+    // With one threshold per frame (threshold_attempts 1: the sweep goes on in the next frame).
+    const int settings[][2] = {{6, 4}, {6, 8}, {6, 16}, {1, 1}, {1, 4}, {1, 8}};  // attempts, bands
+    for (const auto& [attempts, bands] : settings) {
+        TrackerParams tp;
+        tp.search_bands = bands;
+        tp.detector.threshold_attempts = attempts;
+        tp.detector.threads = cores;
+        Tracker tracker(tp);
+        tracker.process(empty.view());  // warm up
+        double total = 0, worst = 0;
+        for (int i = 0; i < bands; ++i) {
+            const auto t0 = std::chrono::steady_clock::now();
+            tracker.process(empty.view());
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            total += ms;
+            worst = std::max(worst, ms);
+        }
+        std::printf("| tracker, frame without the marker, threshold-attempts %d, search-bands %d (slowest frame of a round of the bands %.2f ms), %d thread%s | %.2f | %lld |\n",
+                    attempts, bands, worst, cores, cores > 1 ? "s" : "", total / bands,
+                    static_cast<long long>(tracker.detector_stats().pixels_classified));
+    }
     return 0;
 }

@@ -25,7 +25,7 @@ struct Header {
     std::uint16_t width, height;  // 1 + value % kMaxSide
     std::uint8_t flags;           // Flag bits
     std::uint8_t frames;          // 1 + low bits % kMaxFrames; bit 7: reset after the first frame
-    std::uint8_t attempts;        // threshold attempts, 1 + value % 8
+    std::uint8_t attempts;        // threshold attempts, 1 + value % 8; search bands, 1 + value / 8 % 4
     std::uint8_t bits;            // code bits, 2 + value % 3
     std::uint8_t tricky;          // which settings take a tricky value (Tricky bits)
 };
@@ -66,6 +66,7 @@ void run(const Header& h, FuzzInput& in) {
     p.target_id = h.flags & kTargetId ? 1 : 0;
     p.detector.threads = h.flags & kTwoThreads ? 2 : 1;
     p.detector.threshold_attempts = 1 + h.attempts % 8;
+    p.search_bands = 1 + h.attempts / 8 % 4;
     p.detector.bits = 2 + h.bits % 3;
     if (h.tricky & 1) p.detector.min_radius = in.tricky_double(5);
     if (h.tricky & 2) p.detector.max_radius = in.tricky_double(40);

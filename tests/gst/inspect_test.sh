@@ -16,7 +16,7 @@ missing=0
 for want in "Filter/Analyzer/Video" "WhyComb marker tracker" "WhycombMeta" \
             "GRAY8" "GRAY16_LE" "NV12" "I420" "BGRx" "RGBx" \
             "method" "family" "bits" "target-id" "max-markers" "min-radius" "inner-range-min" \
-            "inner-range-max" "search-window" "lost-after" "min-correlation" "threshold-attempts" "threads" \
+            "inner-range-max" "search-window" "lost-after" "min-correlation" "threshold-attempts" "threads" "search-bands" \
             "overlay" "overlay-trail" "post-messages" "location" \
             "GstWhycombMethod" "GstWhycombFamily" "whycode" "convolution" "whycon" \
             "in px" "radii" "changeable in NULL, READY, PAUSED or PLAYING state"; do

@@ -490,13 +490,13 @@ TEST(Properties, DefaultsAreTheLibraryDefaults) {
     GstElement* e = gst_element_factory_make("whycomb", nullptr);
     ASSERT_NE(e, nullptr);
     const whycomb::TrackerParams d;
-    gint method, family, bits, target, max_markers, lost_after, attempts, threads;
+    gint method, family, bits, target, max_markers, lost_after, attempts, threads, bands;
     gdouble min_radius, inner_min, inner_max, window, min_corr;
     gboolean overlay, post;
     gchar* location;
     g_object_get(e, "method", &method, "family", &family, "bits", &bits, "target-id", &target, "max-markers",
                  &max_markers, "lost-after", &lost_after, "threshold-attempts", &attempts, "threads", &threads,
-                 "min-radius",
+                 "search-bands", &bands, "min-radius",
                  &min_radius, "inner-range-min", &inner_min, "inner-range-max", &inner_max, "search-window",
                  &window, "min-correlation", &min_corr, "overlay", &overlay, "post-messages", &post,
                  "location", &location, nullptr);
@@ -508,6 +508,7 @@ TEST(Properties, DefaultsAreTheLibraryDefaults) {
     EXPECT_EQ(lost_after, d.lost_after);
     EXPECT_EQ(attempts, d.detector.threshold_attempts);
     EXPECT_EQ(threads, d.detector.threads);
+    EXPECT_EQ(bands, d.search_bands);
     EXPECT_DOUBLE_EQ(min_radius, d.detector.min_radius);
     EXPECT_DOUBLE_EQ(inner_min, d.detector.inner_d_min);
     EXPECT_DOUBLE_EQ(inner_max, d.detector.inner_d_max);
@@ -554,8 +555,10 @@ TEST(Properties, OutOfRangeValuesAreRefused) {
     g_object_set(e, "inner-range-max", 2.0, nullptr);
     g_object_set(e, "threshold-attempts", 0, nullptr);
     g_object_set(e, "threads", 65, nullptr);
+    g_object_set(e, "search-bands", 0, nullptr);
+    g_object_set(e, "search-bands", whycomb::kMaxSearchBands + 1, nullptr);
     g_log_remove_handler("GLib-GObject", handler);
-    EXPECT_EQ(g_refused, 7);
+    EXPECT_EQ(g_refused, 9);
     const whycomb::TrackerParams d;
     gint bits, max_markers, attempts;
     gdouble min_corr, window, inner_max;
@@ -564,6 +567,9 @@ TEST(Properties, OutOfRangeValuesAreRefused) {
     gint threads = -1;
     g_object_get(e, "threads", &threads, nullptr);
     EXPECT_EQ(threads, d.detector.threads);
+    gint bands = -1;
+    g_object_get(e, "search-bands", &bands, nullptr);
+    EXPECT_EQ(bands, d.search_bands);
     EXPECT_EQ(bits, d.detector.bits);
     EXPECT_DOUBLE_EQ(min_corr, d.min_correlation);
     EXPECT_EQ(max_markers, d.max_markers);
@@ -578,7 +584,7 @@ TEST(Properties, TrackingPropertiesAreMutableWhilePlaying) {
     for (const char* name :
          {"method", "family", "bits", "target-id", "max-markers", "min-radius", "inner-range-min",
           "inner-range-max", "search-window", "lost-after", "min-correlation", "threshold-attempts", "threads",
-          "min-appearance", "min-rim", "min-print-span", "overlay", "overlay-trail", "post-messages"}) {
+          "search-bands", "min-appearance", "min-rim", "min-print-span", "overlay", "overlay-trail", "post-messages"}) {
         GParamSpec* ps = g_object_class_find_property(G_OBJECT_GET_CLASS(e), name);
         ASSERT_NE(ps, nullptr) << name;
         EXPECT_TRUE(ps->flags & GST_PARAM_MUTABLE_PLAYING) << name;

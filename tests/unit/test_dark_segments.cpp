@@ -235,3 +235,48 @@ TEST(DarkSegments, AVisitorThatStopsEndsTheSweep) {
     EXPECT_EQ(v.got[1].seg.min_y, 15);
     EXPECT_EQ(rows, 17) << "the dot of row 15 is complete once row 16 is read";
 }
+
+// A band of rows is segmented as the image cut to those rows would be, in the whole image's
+// coordinates: the cut image is checked against the reference above, and the band against it.
+TEST(DarkSegments, ABandOfRowsSegmentsAsTheImageCutToIt) {
+    const Frame<std::uint8_t> f = random_frame<std::uint8_t>(130, 90, 7, 1);
+    DarkSegments whole, cut;
+    const int bands[][2] = {{0, 90}, {0, 1}, {13, 47}, {60, 90}, {89, 90}, {30, 30}};
+    for (const auto& b : bands) {
+        const int y0 = b[0], y1 = b[1];
+        Frame<std::uint8_t> c{f.w, y1 - y0, std::vector<std::uint8_t>(f.px.begin() + y0 * f.w, f.px.begin() + y1 * f.w)};
+        if (c.h > 0) expect_reference(c, 100, cut);
+        Collect in_band(whole), in_cut(cut);
+        EXPECT_EQ(whole.segment(f.view(), 100, in_band, y0, y1), y1 - y0);
+        if (c.h > 0) cut.segment(c.view(), 100, in_cut);
+        ASSERT_EQ(in_band.got.size(), in_cut.got.size()) << "rows " << y0 << ".." << y1;
+        for (std::size_t k = 0; k < in_cut.got.size(); ++k) {
+            const Moments& g = in_band.got[k].seg.m;
+            const Moments& r = in_cut.got[k].seg.m;
+            // The same pixels, y0 rows further down: exact integer sums, shifted.
+            EXPECT_EQ(g.n, r.n);
+            EXPECT_EQ(g.sx, r.sx);
+            EXPECT_EQ(g.sxx, r.sxx);
+            EXPECT_EQ(g.sy, r.sy + r.n * y0);
+            EXPECT_EQ(g.sxy, r.sxy + r.sx * y0);
+            EXPECT_EQ(g.syy, r.syy + 2.0 * y0 * r.sy + r.n * y0 * y0);
+            EXPECT_EQ(in_band.got[k].value_sum, in_cut.got[k].value_sum);
+            EXPECT_EQ(in_band.got[k].seg.min_y, in_cut.got[k].seg.min_y + y0);
+            EXPECT_EQ(in_band.got[k].seg.max_y, in_cut.got[k].seg.max_y + y0);
+            EXPECT_EQ(in_band.got[k].seg.min_x, in_cut.got[k].seg.min_x);
+            EXPECT_EQ(in_band.got[k].seg.max_x, in_cut.got[k].seg.max_x);
+            EXPECT_TRUE(in_band.roots_agree[k]);
+            ASSERT_EQ(in_band.order[k].size(), in_cut.order[k].size());
+            for (std::size_t i = 0; i < in_cut.order[k].size(); ++i) {
+                EXPECT_EQ(in_band.order[k][i].y, in_cut.order[k][i].y + y0);
+                EXPECT_EQ(in_band.order[k][i].x0, in_cut.order[k][i].x0);
+                EXPECT_EQ(in_band.order[k][i].x1, in_cut.order[k][i].x1);
+                const int j = in_band.index[k][i];
+                EXPECT_EQ(whole.run(j).y, in_band.order[k][i].y);
+                EXPECT_GE(whole.row_end(j), j + 1);
+            }
+        }
+    }
+    // And the whole image again after the bands: the scratch carries nothing over.
+    expect_reference(f, 100, whole);
+}

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -245,6 +246,58 @@ TEST(Detector, TrackingSearchTouchesOnlyTheMarkersNeighbourhood) {
     EXPECT_LT(small, 12 * marker_box);
     EXPECT_LT(large, 12 * marker_box);
     EXPECT_LT(std::abs(large - small), 0.2 * small) << "cost must not grow with the frame";
+}
+
+// A full-frame search cut to a band of rows finds the markers wholly inside it, none cut by its
+// edges or outside it, reads only its rows, and searches a hint wherever it is. Both the
+// one-sweep segmentation (every pixel a seed) and the coarser seed grid.
+TEST(Detector, AFullFrameSearchCutToABandOfRowsReadsOnlyThoseRows) {
+    const int w = 300, h = 400;
+    Canvas c(w, h, 140);
+    const double ys[] = {40, 130, 200, 330};  // the band 100..220 holds the second and third
+    for (const double y : ys) {
+        MarkerPose pose;
+        pose.x = 80 + y / 2;
+        pose.y = y;
+        pose.radius = 14;
+        pose.angle = 0.2;
+        draw_marker(c, pose, MarkerLook{}, 3);
+    }
+    const Image8 img = to_image8(c);
+    for (const int step : {0, 3}) {
+        DetectorParams p;
+        p.max_markers = 10;
+        p.scan_step = step;
+        CircleDetector det(p);
+        std::vector<Detection> d;
+        det.detect(img.view(), {}, d, true, 1, true, -1, RowBand{100, 220});
+        ASSERT_EQ(d.size(), 2u) << "scan step " << step;
+        std::vector<double> found_y;
+        for (const Detection& m : d) found_y.push_back(m.y);
+        std::sort(found_y.begin(), found_y.end());
+        EXPECT_NEAR(found_y[0], 130, 0.2);
+        EXPECT_NEAR(found_y[1], 200, 0.2);
+        EXPECT_EQ(det.stats().full_frame_passes, 1);
+        // A band that cuts the marker at row 200 through its centre: it is not found.
+        det.detect(img.view(), {}, d, true, 1, true, -1, RowBand{200, 400});
+        ASSERT_EQ(d.size(), 1u) << "scan step " << step;
+        EXPECT_NEAR(d[0].y, 330, 0.2);
+        // The hint is searched outside the band; the band holds no other marker.
+        const SearchHint hint{80 + 20, 40, 14, -1};
+        det.detect(img.view(), {hint}, d, true, 1, true, -1, RowBand{250, 300});
+        ASSERT_EQ(d.size(), 1u) << "scan step " << step;
+        EXPECT_NEAR(d[0].y, 40, 0.2);
+        // An empty band reads nothing.
+        det.detect(img.view(), {}, d, true, 1, true, -1, RowBand{150, 150});
+        EXPECT_TRUE(d.empty());
+        EXPECT_EQ(det.stats().full_frame_passes, 0);
+    }
+    // The one-sweep pass reads every pixel of the band's rows once and no other.
+    CircleDetector det;
+    std::vector<Detection> d;
+    det.detect(img.view(), {}, d, true, 1, true, -1, RowBand{250, 300});
+    EXPECT_TRUE(d.empty());
+    EXPECT_EQ(det.stats().pixels_classified, std::int64_t{w} * 50);
 }
 
 TEST(Detector, RefusesInvalidParameters) {

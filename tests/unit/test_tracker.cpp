@@ -247,6 +247,42 @@ TEST(Tracker, RefusesInvalidParameters) {
     p = TrackerParams{};
     p.max_markers = 0;
     EXPECT_THROW(t.set_params(p), std::invalid_argument);
+    p = TrackerParams{};
+    for (const int bands : {0, -1, kMaxSearchBands + 1}) {
+        p.search_bands = bands;
+        EXPECT_THROW(t.set_params(p), std::invalid_argument) << bands;
+    }
+}
+
+// A lost marker searched one band of rows per frame: of the 4 bands of a 400-row frame
+// (0-159, 80-239, 160-319, 240-399), the marker at row 300 lies in the third and fourth, so it
+// is found in the third frame and followed from there; each frame before reads one band only.
+// The whole-frame search finds it at once.
+TEST(Tracker, ALostMarkerIsSearchedOneBandOfRowsPerFrame) {
+    std::mt19937 rng(47);
+    const Canvas bg = textured(200, 400, rng);
+    TrackerParams p;
+    p.search_bands = 4;
+    Tracker banded(p), whole;
+    for (int i = 0; i < 6; ++i) {
+        const Frame f = render(rng, bg, 100.0 + 0.5 * i, 300.0, 0, 0);
+        const MarkerResult& w = whole.process(f.image.view()).markers.at(0);
+        EXPECT_EQ(w.state, TrackState::Detected) << i;
+        const FrameResult& r = banded.process(f.image.view());
+        const DetectorStats& st = banded.detector_stats();
+        if (i < 2) {
+            EXPECT_TRUE(r.markers.empty()) << "frame " << i << " reads a band above the marker";
+            // Every pass of the sweep read the band's 160 rows (and the fills a few more pixels).
+            EXPECT_GE(st.full_frame_passes, 1) << i;
+            EXPECT_LE(st.pixels_classified, st.full_frame_passes * 200 * 160 * 5 / 4) << i;
+            continue;
+        }
+        ASSERT_EQ(r.markers.size(), 1u) << i;
+        const MarkerResult& b = r.markers[0];
+        EXPECT_EQ(b.state, TrackState::Detected) << i;
+        EXPECT_LT(std::hypot(b.x - f.x, b.y - f.y), 0.5) << i;
+        EXPECT_LT(std::hypot(b.x - w.x, b.y - w.y), 1e-9) << "the same detection as the whole frame's, " << i;
+    }
 }
 
 namespace {

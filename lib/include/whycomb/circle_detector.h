@@ -49,6 +49,13 @@ struct DetectorStats {
     DetectorStats& operator+=(const DetectorStats& o);
 };
 
+// The rows a full-frame search reads: begin .. end - 1 (end -1: to the last row). Segments are
+// cut at its edges, so only a marker whose ring lies wholly inside is found.
+struct RowBand {
+    int begin = 0;
+    int end = -1;
+};
+
 class CircleDetector {
 public:
     explicit CircleDetector(const DetectorParams& params = {});
@@ -71,10 +78,12 @@ public:
     // `split_rings` false this call splits no ring from a touching neighbour
     // (params().split_touching_rings): a tracker that holds its marker needs none.
     void detect(const ImageView& image, const std::vector<SearchHint>& hints, std::vector<Detection>& out,
-                bool full_frame, int max_passes, bool split_rings = true, int marker_threshold = -1);
+                bool full_frame, int max_passes, bool split_rings = true, int marker_threshold = -1,
+                RowBand rows = {});
     // `marker_threshold` (>= 0): the level the followed marker was last detected at. When the
     // full-frame search's start (the threshold of its last detection, which may be a look-alike's)
-    // has drifted two sweep steps or more from it, that level is tried second.
+    // has drifted two sweep steps or more from it, that level is tried second. `rows`: the band
+    // the full-frame search reads (the hints are searched wherever they are).
 
     // Local search only: around the hint, at its threshold and then the sweep. No full frame.
     bool detect_near(const ImageView& image, const SearchHint& hint, Detection& out);

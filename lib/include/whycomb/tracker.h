@@ -43,6 +43,9 @@ inline DetectorParams tracking_detector_params() {
     return d;
 }
 
+// Most bands a full-frame search may be cut into (TrackerParams::search_bands).
+constexpr int kMaxSearchBands = 64;
+
 // Every number must be finite (validate() refuses NaN and infinities, whatever the field).
 struct TrackerParams {
     Method method = Method::WhyComb;
@@ -69,6 +72,13 @@ struct TrackerParams {
     // that started on a look-alike gives way to a marker that reads far better. 0 = never
     // (tracking then costs only local searches; a full search costs one pass over the frame).
     int rescan_interval = 25;
+    // Full-frame searches (a lost marker, a rescan, the look after a local miss) read one of
+    // this many overlapping bands of rows per frame, in turn, instead of the whole frame: such a
+    // frame costs about 2 / (search_bands + 1) of a full search, for a live camera that must
+    // keep its frame rate while the queen is lost, and a marker that comes into view is found
+    // within search_bands frames instead of at once. A marker larger than
+    // height / (search_bands + 1) across may be missed. 1 = the whole frame every time.
+    int search_bands = 1;
     // What a detection must look like to start a track, or to move one beyond the motion gate
     // (after a loss, a cut or a camera move), where a look-alike is likelier than the marker
     // (appearance.h). min_appearance: correlation with the ideal print of the read code.
