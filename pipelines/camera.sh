@@ -19,7 +19,7 @@ usage: $(basename "$0") [-c CAMERA] [-o VIDEO] [-t CSV] [-n FRAMES] [-f FPS] [--
   -n FRAMES   stop after FRAMES frames (default: run until Ctrl-C, which finishes the file)
   -f FPS      camera frame rate (AcquisitionFrameRate), if the camera has it
   after --     whycomb properties, e.g. -- method=whycomb target-id=3 min-radius=8;
-              at 12 Mpx, search-bands=8 keeps the camera's rate while the queen is lost
+              at 12 Mpx, search-bands=4 makes a frame without the queen 3 times cheaper
 
 Needs the aravissrc element (Debian: libaravis-0.8-0) and x264enc (gstreamer1.0-plugins-ugly).
 USAGE

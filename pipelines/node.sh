@@ -18,7 +18,7 @@ usage: $(basename "$0") -r HOST:PORT [-c CAMERA | -i FRAMES] [-n N] [-f FPS] [-t
   -f FPS        frame rate: the camera's AcquisitionFrameRate, or the pace of -i (default 10)
   -t CSV        also write the sidecar CSV here
   after --      whycomb properties, e.g. -- target-id=3 min-radius=8;
-                at 12 Mpx, search-bands=8 keeps the camera's rate while the queen is lost
+                at 12 Mpx, search-bands=4 makes a frame without the queen 3 times cheaper
 
 SRT resends lost packets within its latency (120 ms by default), so the recorder gets every
 record but those still in flight when the node stops.

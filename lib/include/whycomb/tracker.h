@@ -75,7 +75,7 @@ struct TrackerParams {
     // Full-frame searches (a lost marker, a rescan, the look after a local miss) read one of
     // this many overlapping bands of rows per frame, in turn, instead of the whole frame: such a
     // frame costs about 2 / (search_bands + 1) of a full search, for a live camera that must
-    // keep its frame rate while the queen is lost, and a marker that comes into view is found
+    // keep up while the queen is lost, and a marker that comes into view is found
     // within search_bands frames instead of at once. A marker larger than
     // height / (search_bands + 1) across may be missed. 1 = the whole frame every time.
     int search_bands = 1;
