@@ -426,7 +426,11 @@ struct Scanner {
             const Fill<Pixel> centre =
                 fill(img, sx, sy, false, thr, inside, 2.0 * o.m.n / expected_ratio + 16, true);
             if (centre.seg.m.n > 0 && centre.seg.complete) {
-                why = verify(img, any, o.m, ring.value_sum, centre, thr, out);
+                // A ring of scan_frame's segments is summed here, the few that get this far.
+                const double ring_sum = ring_component
+                                            ? static_cast<double>(segments.pixel_sum(*ring_component, img))
+                                            : ring.value_sum;
+                why = verify(img, any, o.m, ring_sum, centre, thr, out);
                 too_much_ring = o.m.n > expected_ratio * centre.seg.m.n;
             }
         }
@@ -1002,7 +1006,7 @@ struct Scanner {
                 s.stats.pixels_filled += static_cast<std::int64_t>(c.seg.m.n);
                 Fill<Pixel> ring;
                 ring.seg = c.seg;
-                ring.value_sum = static_cast<double>(c.value_sum);
+                ring.value_sum = NAN;  // summed by examine() if it gets that far
                 const std::size_t mark = s.runs.size();
                 ring.seg.run_begin = ring.seg.run_end = mark;  // a split takes them from ring_component
                 s.ring_component = &c;

@@ -40,22 +40,14 @@ std::uint64_t dark_mask(const Pixel* row, int base, int count, int threshold) {
     return m;
 }
 
-template <class Pixel>
-std::uint64_t pixel_sum(const Pixel* row, int x0, int x1) {
-    std::uint64_t s = 0;
-    for (int x = x0; x <= x1; ++x) s += row[x];
-    return s;
-}
-
 }  // namespace
 
-void DarkSegments::Slot::add(const Run& r, std::uint64_t sum) {
+void DarkSegments::Slot::add(const Run& r) {
     Segment& g = c.seg;
     g.m.add_run(r);
     g.min_x = std::min(g.min_x, r.x0);
     g.max_x = std::max(g.max_x, r.x1);
     g.max_y = std::max(g.max_y, r.y);
-    c.value_sum += sum;
 }
 
 void DarkSegments::Slot::absorb(const Slot& o) {
@@ -66,7 +58,6 @@ void DarkSegments::Slot::absorb(const Slot& o) {
     g.max_x = std::max(g.max_x, h.max_x);
     g.min_y = std::min(g.min_y, h.min_y);
     g.max_y = std::max(g.max_y, h.max_y);
-    c.value_sum += o.c.value_sum;
 }
 
 // Joins run j of the current row with run i of the row above, which it overlaps.
@@ -88,18 +79,13 @@ void DarkSegments::join(int i, int j) {
 // Returns the first run of the first segment still open (one with a run in row y).
 int DarkSegments::open_row(int y) {
     const int b_begin = row_start(y), b_end = static_cast<int>(runs_.size());
+    for (int j = b_begin; j < b_end; ++j) parent_[j] = j;
     if (y > y_begin_) {
         const int a_begin = row_start(y - 1), a_end = row_start(y);
-        for (int i = a_begin, j = b_begin; j < b_end; ++j) {  // row y's first candidates above
-            while (i < a_end && runs_[i].x1 < runs_[j].x0) ++i;
-            above_[j] = i;
+        for (int i = a_begin, j = b_begin; j < b_end; ++j) {
+            while (i < a_end && runs_[i].x1 < runs_[j].x0) ++i;  // row y's first candidate above
+            for (int k = i; k < a_end && runs_[k].x0 <= runs_[j].x1; ++k) join(k, j);
         }
-        for (int i = a_begin, j = b_begin; i < a_end; ++i) {  // row y - 1's first candidates below
-            while (j < b_end && runs_[j].x1 < runs_[i].x0) ++j;
-            below_[i] = j;
-        }
-        for (int j = b_begin; j < b_end; ++j)
-            for (int i = above_[j]; i < a_end && runs_[i].x0 <= runs_[j].x1; ++i) join(i, j);
     }
     int first_open = std::numeric_limits<int>::max();
     for (int j = b_begin; j < b_end; ++j) {
@@ -112,12 +98,12 @@ int DarkSegments::open_row(int y) {
             s.c.seg.max_x = r.x1;
             s.c.seg.min_y = s.c.seg.max_y = y;
             s.c.first_run = j;
-            s.add(r, sums_[j - b_begin]);
+            s.add(r);
             slot_[j] = static_cast<int>(slots_.size());
             slots_.push_back(s);
             continue;
         }
-        slots_[slot_[root]].add(r, sums_[j - b_begin]);
+        slots_[slot_[root]].add(r);
     }
     return first_open;
 }
@@ -159,30 +145,18 @@ int DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold, Visitor
     // worst threshold), so that a later pass at a new threshold does not grow it mid-track.
     const std::size_t room = static_cast<std::size_t>(w) * h / 16 + 64;
     if (runs_.capacity() < room) reserve(room, room / 8);
-    make_room(sums_, static_cast<std::size_t>(w) / 2 + 2);
     make_room(row_start_, static_cast<std::size_t>(h) + 1);
     runs_.clear();
-    parent_.clear();
-    slot_.clear();
-    above_.clear();
-    below_.clear();
     slots_.clear();
     ready_.clear();
     row_start_.resize(static_cast<std::size_t>(y_end - y_begin) + 1);  // each entry is set as its row is read
 
     for (int y = y_begin; y < y_end; ++y) {
         row_start_[y - y_begin] = static_cast<int>(runs_.size());
-        sums_.clear();
         const Pixel* row = image.row(y);
-        const auto add = [&](int x0, int x1) {
-            const int k = static_cast<int>(runs_.size());
-            runs_.push_back(Run{y, x0, x1});
-            parent_.push_back(k);
-            slot_.push_back(-1);
-            above_.push_back(-1);
-            below_.push_back(-1);
-            sums_.push_back(pixel_sum(row, x0, x1));
-        };
+        // The runs alone as they are found: the union-find's arrays are written row by row
+        // (open_row), which keeps this loop to one store per run.
+        const auto add = [&](int x0, int x1) { runs_.push_back(Run{y, x0, x1}); };
         int open = -1;  // start of a run that continues past the last block, or -1
         for (int base = 0; base < w; base += 64) {
             const int count = std::min(64, w - base);
@@ -209,6 +183,10 @@ int DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold, Visitor
         }
         if (open >= 0) add(open, w - 1);
         row_start_[y + 1 - y_begin] = static_cast<int>(runs_.size());
+        if (parent_.size() < runs_.size()) {  // beyond the room reserved: grow by doubling
+            parent_.resize(runs_.capacity());
+            slot_.resize(runs_.capacity());
+        }
         const int first_open = open_row(y);
         if (y == y_begin) continue;
         close_row(y);
@@ -221,7 +199,16 @@ int DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold, Visitor
     return y_end - y_begin;
 }
 
-void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out, std::vector<int>& index) {
+// The first run of row ny that ends at or after x: the first of cur's neighbours there (the
+// runs of a row are sorted and disjoint, so their ends are sorted too).
+int DarkSegments::first_reaching(int ny, int x) const {
+    const auto* begin = runs_.data() + row_start(ny);
+    const auto* end = runs_.data() + row_start(ny + 1);
+    return static_cast<int>(std::partition_point(begin, end, [x](const Run& r) { return r.x1 < x; }) - runs_.data());
+}
+
+template <class Take>
+void DarkSegments::walk(const Component& c, Take&& take_run) {
     if (++call_ == 0) {  // wrapped: forget every earlier call's marks
         std::fill(taken_.begin(), taken_.end(), 0u);
         call_ = 1;
@@ -231,8 +218,7 @@ void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out, 
     stack_.clear();
     const auto take = [&](int k) {
         taken_[k] = call_;
-        out.push_back(runs_[k]);
-        index.push_back(k);
+        take_run(k);
         stack_.push_back(k);
     };
     // As the span fill: the run popped last is searched next, the row above before the row
@@ -245,24 +231,45 @@ void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out, 
         for (int ny = cur.y - 1; ny <= cur.y + 1; ny += 2) {
             if (ny < y_begin_ || ny >= y_end_) continue;
             const int end = row_start(ny + 1);
-            for (int j = ny < cur.y ? above_[k] : below_[k]; j < end && runs_[j].x0 <= cur.x1; ++j)
+            for (int j = first_reaching(ny, cur.x0); j < end && runs_[j].x0 <= cur.x1; ++j)
                 if (taken_[j] != call_) take(j);
         }
     }
 }
 
+void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out, std::vector<int>& index) {
+    walk(c, [&](int k) {
+        out.push_back(runs_[k]);
+        index.push_back(k);
+    });
+}
+
+template <class Pixel>
+std::uint64_t DarkSegments::pixel_sum(const Component& c, const ImageViewT<Pixel>& image) {
+    std::uint64_t sum = 0;
+    walk(c, [&](int k) {
+        const Run& r = runs_[k];
+        const Pixel* row = image.row(r.y);
+        for (int x = r.x0; x <= r.x1; ++x) sum += row[x];
+    });
+    return sum;
+}
+
 void DarkSegments::reserve(std::size_t runs, std::size_t components) {
     runs_.reserve(runs);
-    parent_.reserve(runs);
-    slot_.reserve(runs);
-    above_.reserve(runs);
-    below_.reserve(runs);
+    if (parent_.size() < runs) {  // written by index, so sized, not only reserved
+        parent_.resize(runs);
+        slot_.resize(runs);
+    }
     taken_.reserve(runs);
+    stack_.reserve(runs / 4);  // a walk's pending runs: a quarter of the frame's is a large region
     slots_.reserve(components);
     ready_.reserve(components);
 }
 
 template int DarkSegments::segment(const ImageViewT<std::uint8_t>&, int, Visitor&, int, int);
 template int DarkSegments::segment(const ImageViewT<std::uint16_t>&, int, Visitor&, int, int);
+template std::uint64_t DarkSegments::pixel_sum(const Component&, const ImageViewT<std::uint8_t>&);
+template std::uint64_t DarkSegments::pixel_sum(const Component&, const ImageViewT<std::uint16_t>&);
 
 }  // namespace whycomb::detail

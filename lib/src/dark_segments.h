@@ -5,8 +5,8 @@
 // Why not the flood fill: a span fill from each seed reads a run's rows above and below as it
 // goes, jumping between rows and re-reading pixels it has classified already, and a full-frame
 // pass spent most of its time there (docs/evaluation.md, Speed). This reads each pixel once,
-// in memory order, 64 at a time. A segment's moments, bounding box and pixel sum are integer
-// sums, so they come out as the fill's whatever the order; a segment is handed on as soon as
+// in memory order, 64 at a time. A segment's moments and bounding box are integer sums, so
+// they come out as the fill's whatever the order (its pixel sum is taken on demand); a segment is handed on as soon as
 // the sweep has passed it and every segment before it, in the order a raster scan meets their
 // first pixels (the order the fill's scan examined them), so a pass that finds what it wants
 // stops reading the frame there; and `append_fill_order` gives a segment's runs in the order
@@ -25,9 +25,8 @@ namespace whycomb::detail {
 class DarkSegments {
 public:
     struct Component {
-        Segment seg;              // moments and bounding box (its run range is not used here)
-        std::uint64_t value_sum;  // sum of the pixel values
-        int first_run;            // index of its first run (its first pixel in raster order)
+        Segment seg;    // moments and bounding box (its run range is not used here)
+        int first_run;  // index of its first run (its first pixel in raster order)
     };
 
     // Receives each segment; returns false to end the sweep there.
@@ -50,6 +49,10 @@ public:
     // span fill, started at its first pixel, takes them (its ring split walks them in that
     // order), and their indices to `index`.
     void append_fill_order(const Component& c, std::vector<Run>& out, std::vector<int>& index);
+    // For the segment being visited: the sum of its pixel values in `image`, the image it was
+    // segmented from (summed only for the few segments that need it, not for every run).
+    template <class Pixel>
+    std::uint64_t pixel_sum(const Component& c, const ImageViewT<Pixel>& image);
 
     // Run k's segment, as the index of the segment's first run: segments compare in raster
     // order of their first pixel as these do. A segment the sweep has not passed yet may still
@@ -71,7 +74,7 @@ private:
     struct Slot {
         Component c;
         bool queued;  // closed, waiting for the segments before it
-        void add(const Run& r, std::uint64_t sum);
+        void add(const Run& r);
         void absorb(const Slot& o);
     };
 
@@ -83,6 +86,10 @@ private:
         return k;
     }
     int row_start(int y) const { return row_start_[y - y_begin_]; }
+    int first_reaching(int ny, int x) const;
+    // The runs of a visited segment, each once, in the span fill's order, to `take_run(k)`.
+    template <class Take>
+    void walk(const Component& c, Take&& take_run);
     void join(int above, int run);
     int open_row(int y);
     void close_row(int y);
@@ -90,11 +97,10 @@ private:
 
     int y_begin_ = 0, y_end_ = 0;         // the rows of the last segment() call
     std::vector<Run> runs_;               // raster order
-    std::vector<std::uint64_t> sums_;     // pixel sum of each run of the current row
     std::vector<int> row_start_;          // first run of each row from y_begin_; one more entry
     std::vector<int> parent_;             // union-find over runs; a root is its set's first run
-    std::vector<int> slot_;               // a root's segment in slots_, -1 for a run not yet in one
-    std::vector<int> above_, below_;      // first run of the row above / below ending at or after x0
+    std::vector<int> slot_;               // a root's segment in slots_ (set for roots only)
+    // parent_ and slot_ are sized, not pushed to: open_row writes a row's entries by index.
     std::vector<Slot> slots_;
     std::vector<int> ready_;              // min-heap of closed segments' roots
     std::vector<int> stack_;              // of append_fill_order

@@ -119,14 +119,19 @@ std::vector<Run> reference_fill_order(const Frame<Pixel>& f, int t, int sx, int 
 // segment's runs in the fill's order.
 struct Collect final : DarkSegments::Visitor {
     DarkSegments& seg;
+    ImageViewT<std::uint8_t> image8;    // the image segmented, for the pixel sums (one of the two)
+    ImageViewT<std::uint16_t> image16;
     std::vector<DarkSegments::Component> got;
+    std::vector<std::uint64_t> sums;
     std::vector<std::vector<Run>> order;
     std::vector<std::vector<int>> index;
     std::vector<int> roots_agree;  // 1 when every run's root() named the segment during the visit
     std::size_t stop_after = std::numeric_limits<std::size_t>::max();
-    explicit Collect(DarkSegments& s) : seg(s) {}
+    explicit Collect(DarkSegments& s, ImageViewT<std::uint8_t> im) : seg(s), image8(im) {}
+    explicit Collect(DarkSegments& s, ImageViewT<std::uint16_t> im) : seg(s), image16(im) {}
     bool visit(const DarkSegments::Component& c) override {
         got.push_back(c);
+        sums.push_back(image16.empty() ? seg.pixel_sum(c, image8) : seg.pixel_sum(c, image16));
         order.emplace_back();
         index.emplace_back();
         seg.append_fill_order(c, order.back(), index.back());
@@ -139,7 +144,7 @@ struct Collect final : DarkSegments::Visitor {
 
 template <class Pixel>
 void expect_reference(const Frame<Pixel>& f, int t, DarkSegments& seg) {
-    Collect v(seg);
+    Collect v(seg, f.view());
     EXPECT_EQ(seg.segment(f.view(), t, v), f.h) << "all rows are read";
     const std::vector<RefComponent> ref = reference_components(f, t);
     ASSERT_EQ(v.got.size(), ref.size()) << f.w << "x" << f.h << " at " << t;
@@ -153,7 +158,7 @@ void expect_reference(const Frame<Pixel>& f, int t, DarkSegments& seg) {
         EXPECT_EQ(g.seg.m.sxx, r.m.sxx);
         EXPECT_EQ(g.seg.m.sxy, r.m.sxy);
         EXPECT_EQ(g.seg.m.syy, r.m.syy);
-        EXPECT_EQ(g.value_sum, r.value_sum);
+        EXPECT_EQ(v.sums[k], r.value_sum);
         EXPECT_EQ(g.seg.min_x, r.min_x);
         EXPECT_EQ(g.seg.max_x, r.max_x);
         EXPECT_EQ(g.seg.min_y, r.min_y);
@@ -199,7 +204,7 @@ TEST(DarkSegments, SixteenBitPixelsSegmentAsEightBitOnes) {
         const Frame<std::uint8_t> f8 = random_frame<std::uint8_t>(150, 60, seed, 1);
         const Frame<std::uint16_t> f16 = random_frame<std::uint16_t>(150, 60, seed, 256);
         expect_reference(f16, 100 * 256, seg16);
-        Collect v8(seg8), v16(seg16);
+        Collect v8(seg8, f8.view()), v16(seg16, f16.view());
         seg8.segment(f8.view(), 100, v8);
         seg16.segment(f16.view(), 100 * 256, v16);
         ASSERT_EQ(v8.got.size(), v16.got.size());
@@ -211,14 +216,14 @@ TEST(DarkSegments, SixteenBitPixelsSegmentAsEightBitOnes) {
 TEST(DarkSegments, EmptyAndFullFrames) {
     Frame<std::uint8_t> f{100, 20, std::vector<std::uint8_t>(2000, 50)};
     DarkSegments seg;
-    Collect none(seg);
+    Collect none(seg, f.view());
     seg.segment(f.view(), 50, none);
     EXPECT_TRUE(none.got.empty());
-    Collect all(seg);
+    Collect all(seg, f.view());
     seg.segment(f.view(), 51, all);
     ASSERT_EQ(all.got.size(), 1u);
     EXPECT_EQ(all.got[0].seg.m.n, 2000);
-    EXPECT_EQ(all.got[0].value_sum, 2000u * 50);
+    EXPECT_EQ(all.sums[0], 2000u * 50);
     EXPECT_EQ(all.order[0].size(), 20u);
 }
 
@@ -228,7 +233,7 @@ TEST(DarkSegments, AVisitorThatStopsEndsTheSweep) {
     Frame<std::uint8_t> f{50, 100, std::vector<std::uint8_t>(5000, 200)};
     for (int y = 5; y < 100; y += 10) f.px[static_cast<std::size_t>(y) * 50 + 20] = 10;  // dots at rows 5, 15, ...
     DarkSegments seg;
-    Collect v(seg);
+    Collect v(seg, f.view());
     v.stop_after = 2;
     const int rows = seg.segment(f.view(), 100, v);
     ASSERT_EQ(v.got.size(), 2u);
@@ -246,7 +251,7 @@ TEST(DarkSegments, ABandOfRowsSegmentsAsTheImageCutToIt) {
         const int y0 = b[0], y1 = b[1];
         Frame<std::uint8_t> c{f.w, y1 - y0, std::vector<std::uint8_t>(f.px.begin() + y0 * f.w, f.px.begin() + y1 * f.w)};
         if (c.h > 0) expect_reference(c, 100, cut);
-        Collect in_band(whole), in_cut(cut);
+        Collect in_band(whole, f.view()), in_cut(cut, c.view());
         EXPECT_EQ(whole.segment(f.view(), 100, in_band, y0, y1), y1 - y0);
         if (c.h > 0) cut.segment(c.view(), 100, in_cut);
         ASSERT_EQ(in_band.got.size(), in_cut.got.size()) << "rows " << y0 << ".." << y1;
@@ -260,7 +265,7 @@ TEST(DarkSegments, ABandOfRowsSegmentsAsTheImageCutToIt) {
             EXPECT_EQ(g.sy, r.sy + r.n * y0);
             EXPECT_EQ(g.sxy, r.sxy + r.sx * y0);
             EXPECT_EQ(g.syy, r.syy + 2.0 * y0 * r.sy + r.n * y0 * y0);
-            EXPECT_EQ(in_band.got[k].value_sum, in_cut.got[k].value_sum);
+            EXPECT_EQ(in_band.sums[k], in_cut.sums[k]);
             EXPECT_EQ(in_band.got[k].seg.min_y, in_cut.got[k].seg.min_y + y0);
             EXPECT_EQ(in_band.got[k].seg.max_y, in_cut.got[k].seg.max_y + y0);
             EXPECT_EQ(in_band.got[k].seg.min_x, in_cut.got[k].seg.min_x);
