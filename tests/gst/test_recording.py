@@ -7,8 +7,8 @@
 
 The CSV read back must be the sidecar's, byte for byte, and so must the rows printed from the
 records that pipelines/read_record.py (plain Python, no plugin) parses; there must be one record per video frame,
-each timed like its frame in the file; and a TS recording killed with SIGKILL must still read
-back into whole rows that match the sidecar.
+each timed like its frame in the file; and a TS or Matroska recording killed with SIGKILL must
+still read back into whole rows that match the sidecar.
 
     test_recording.py MAKE_FRAMES      (run by meson test with GST_PLUGIN_PATH set)
 """
@@ -146,16 +146,17 @@ def check_container(frames, work, name, mux, demux, caps, encoder):
           % (name, len(rows), " + %.3f s" % (offset / Gst.SECOND) if offset else "", worst))
 
 
-def check_killed_ts(frames, work):
-    """A TS recording killed with SIGKILL (no EOS, the last packets cut) still reads back."""
-    path = os.path.join(work, "killed.ts")
-    side = os.path.join(work, "killed-side.csv")
+def check_killed(frames, work, name, mux, demux, caps):
+    """A recording killed with SIGKILL (no EOS, the last packets cut, no index written) still
+    reads back into whole rows, the sidecar's first ones."""
+    path = os.path.join(work, "killed.%s" % name)
+    side = os.path.join(work, "killed-side-%s.csv" % name)
     cmd = [
         "gst-launch-1.0", "-e", "multifilesrc", "location=%s/%%05d.png" % frames, "loop=true",
         "caps=image/png,framerate=10/1", "!", "pngdec", "!", "videoconvert", "!", "video/x-raw,format=GRAY8", "!",
         "identity", "sync=true", "!", "whycomb", "location=" + side, "!", "tee", "name=t",
         "t.", "!", "queue", "!", "videoconvert", "!", "x264enc", "tune=zerolatency", "speed-preset=ultrafast", "!",
-        "h264parse", "!", "mpegtsmux", "name=m", "!", "filesink", "location=" + path,
+        "h264parse", "!", mux, "name=m", "!", "filesink", "location=" + path,
         "t.", "!", "whycombmetaenc", "!", "queue", "max-size-buffers=0", "max-size-bytes=0", "max-size-time=0", "!", "m.",
     ]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
@@ -165,17 +166,21 @@ def check_killed_ts(frames, work):
             break
         time.sleep(0.1)
     if proc.poll() is not None:
-        check(False, "killed TS: gst-launch exited early: %s" % proc.stderr.read().decode()[-800:])
+        check(False, "killed %s: gst-launch exited early: %s" % (name, proc.stderr.read().decode()[-800:]))
         return
     proc.send_signal(signal.SIGKILL)
     proc.wait()
-    text, _, _ = read_back(path, "tsdemux", "meta/x-klv")
+    text, _, _ = read_back(path, demux, caps)
     back = text.splitlines()
     with open(side) as f:
         sidecar = f.read().splitlines()
-    check(len(back) > 10, "killed TS: only %d lines read back (sidecar: %d)" % (len(back), len(sidecar)))
-    check(back == sidecar[: len(back)], "killed TS: the rows read back are not the sidecar's first rows")
-    print("killed TS: %d of %d rows back, all whole and equal to the sidecar's" % (len(back) - 1, len(sidecar) - 1))
+    check(len(back) > 10, "killed %s: only %d lines read back (sidecar: %d)" % (name, len(back), len(sidecar)))
+    check(back == sidecar[: len(back)], "killed %s: the rows read back are not the sidecar's first rows" % name)
+    parsed = [row for rec in read_record.records(path) for row in read_record.csv_rows(rec)]
+    check(len(parsed) > 10 and parsed == sidecar[1 : len(parsed) + 1],
+          "killed %s: read_record.py parses %d rows, not the sidecar's first ones" % (name, len(parsed)))
+    print("killed %s: %d of %d rows back (read_record.py: %d), all whole and equal to the sidecar's"
+          % (name, len(back) - 1, len(sidecar) - 1, len(parsed)))
 
 
 def main():
@@ -187,7 +192,8 @@ def main():
         subprocess.run([make_frames, frames, str(FRAMES)], check=True, stdout=subprocess.DEVNULL)
         for container in CONTAINERS:
             check_container(frames, work, *container)
-        check_killed_ts(frames, work)
+        check_killed(frames, work, "ts", "mpegtsmux", "tsdemux", "meta/x-klv")
+        check_killed(frames, work, "mkv", "matroskamux", "matroskademux", "text/x-raw")
     if failures:
         print("%d failure(s)" % len(failures))
         return 1
