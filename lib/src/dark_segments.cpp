@@ -72,7 +72,11 @@ void DarkSegments::join(int i, int j) {
     // have runs in the row above, so neither has been handed on.
     const int win = std::min(a, b), lose = std::max(a, b);
     parent_[lose] = win;
-    slots_[slot_[win]].absorb(slots_[slot_[lose]]);
+    Slot& w = slots_[slot_[win]];
+    const Slot& l = slots_[slot_[lose]];
+    w.absorb(l);
+    next_[w.last_run] = l.c.first_run;  // one list of runs: the winner's, then the loser's
+    w.last_run = l.last_run;
 }
 
 // Row y's runs are in: joins them with row y - 1 and adds each to its segment, or opens one.
@@ -84,7 +88,12 @@ int DarkSegments::open_row(int y) {
         const int a_begin = row_start(y - 1), a_end = row_start(y);
         for (int i = a_begin, j = b_begin; j < b_end; ++j) {
             while (i < a_end && runs_[i].x1 < runs_[j].x0) ++i;  // row y's first candidate above
+            above_[j] = i;
             for (int k = i; k < a_end && runs_[k].x0 <= runs_[j].x1; ++k) join(k, j);
+        }
+        for (int i = a_begin, j = b_begin; i < a_end; ++i) {  // row y - 1's first candidate below
+            while (j < b_end && runs_[j].x1 < runs_[i].x0) ++j;
+            below_[i] = j;
         }
     }
     int first_open = std::numeric_limits<int>::max();
@@ -97,13 +106,18 @@ int DarkSegments::open_row(int y) {
             s.c.seg.min_x = r.x0;
             s.c.seg.max_x = r.x1;
             s.c.seg.min_y = s.c.seg.max_y = y;
-            s.c.first_run = j;
+            s.c.first_run = s.last_run = j;
             s.add(r);
+            next_[j] = -1;
             slot_[j] = static_cast<int>(slots_.size());
             slots_.push_back(s);
             continue;
         }
-        slots_[slot_[root]].add(r);
+        Slot& s = slots_[slot_[root]];
+        s.add(r);
+        next_[s.last_run] = j;
+        next_[j] = -1;
+        s.last_run = j;
     }
     return first_open;
 }
@@ -184,8 +198,7 @@ int DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold, Visitor
         if (open >= 0) add(open, w - 1);
         row_start_[y + 1 - y_begin] = static_cast<int>(runs_.size());
         if (parent_.size() < runs_.size()) {  // beyond the room reserved: grow by doubling
-            parent_.resize(runs_.capacity());
-            slot_.resize(runs_.capacity());
+            resize_run_arrays(runs_.capacity());
         }
         const int first_open = open_row(y);
         if (y == y_begin) continue;
@@ -199,12 +212,13 @@ int DarkSegments::segment(const ImageViewT<Pixel>& image, int threshold, Visitor
     return y_end - y_begin;
 }
 
-// The first run of row ny that ends at or after x: the first of cur's neighbours there (the
-// runs of a row are sorted and disjoint, so their ends are sorted too).
-int DarkSegments::first_reaching(int ny, int x) const {
-    const auto* begin = runs_.data() + row_start(ny);
-    const auto* end = runs_.data() + row_start(ny + 1);
-    return static_cast<int>(std::partition_point(begin, end, [x](const Run& r) { return r.x1 < x; }) - runs_.data());
+// Written by index, so sized, not only reserved.
+void DarkSegments::resize_run_arrays(std::size_t n) {
+    parent_.resize(n);
+    slot_.resize(n);
+    above_.resize(n);
+    below_.resize(n);
+    next_.resize(n);
 }
 
 template <class Take>
@@ -231,7 +245,7 @@ void DarkSegments::walk(const Component& c, Take&& take_run) {
         for (int ny = cur.y - 1; ny <= cur.y + 1; ny += 2) {
             if (ny < y_begin_ || ny >= y_end_) continue;
             const int end = row_start(ny + 1);
-            for (int j = first_reaching(ny, cur.x0); j < end && runs_[j].x0 <= cur.x1; ++j)
+            for (int j = ny < cur.y ? above_[k] : below_[k]; j < end && runs_[j].x0 <= cur.x1; ++j)
                 if (taken_[j] != call_) take(j);
         }
     }
@@ -247,20 +261,17 @@ void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out, 
 template <class Pixel>
 std::uint64_t DarkSegments::pixel_sum(const Component& c, const ImageViewT<Pixel>& image) {
     std::uint64_t sum = 0;
-    walk(c, [&](int k) {
+    for (int k = c.first_run; k >= 0; k = next_[k]) {
         const Run& r = runs_[k];
         const Pixel* row = image.row(r.y);
         for (int x = r.x0; x <= r.x1; ++x) sum += row[x];
-    });
+    }
     return sum;
 }
 
 void DarkSegments::reserve(std::size_t runs, std::size_t components) {
     runs_.reserve(runs);
-    if (parent_.size() < runs) {  // written by index, so sized, not only reserved
-        parent_.resize(runs);
-        slot_.resize(runs);
-    }
+    if (parent_.size() < runs) resize_run_arrays(runs);
     taken_.reserve(runs);
     stack_.reserve(runs / 4);  // a walk's pending runs: a quarter of the frame's is a large region
     slots_.reserve(components);

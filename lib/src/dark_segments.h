@@ -73,7 +73,8 @@ private:
     // double at any frame size (< 2^53), so they equal the fill's in any order of the runs.
     struct Slot {
         Component c;
-        bool queued;  // closed, waiting for the segments before it
+        bool queued;   // closed, waiting for the segments before it
+        int last_run;  // the end of its list of runs (next_), which starts at c.first_run
         void add(const Run& r);
         void absorb(const Slot& o);
     };
@@ -86,7 +87,7 @@ private:
         return k;
     }
     int row_start(int y) const { return row_start_[y - y_begin_]; }
-    int first_reaching(int ny, int x) const;
+    void resize_run_arrays(std::size_t n);
     // The runs of a visited segment, each once, in the span fill's order, to `take_run(k)`.
     template <class Take>
     void walk(const Component& c, Take&& take_run);
@@ -100,7 +101,9 @@ private:
     std::vector<int> row_start_;          // first run of each row from y_begin_; one more entry
     std::vector<int> parent_;             // union-find over runs; a root is its set's first run
     std::vector<int> slot_;               // a root's segment in slots_ (set for roots only)
-    // parent_ and slot_ are sized, not pushed to: open_row writes a row's entries by index.
+    std::vector<int> above_, below_;      // first run of the row above / below ending at or after x0
+    std::vector<int> next_;               // the next run of the same segment, -1 after its last
+    // These five are sized, not pushed to: open_row writes a row's entries by index.
     std::vector<Slot> slots_;
     std::vector<int> ready_;              // min-heap of closed segments' roots
     std::vector<int> stack_;              // of append_fill_order
