@@ -828,8 +828,8 @@ void install_properties(GObjectClass* gobject_class) {
             "overlapping bands of rows per frame, in turn, instead of the whole frame: such a frame "
             "costs about 2/(search-bands+1) of a full search, so a live high-resolution camera "
             "loses less of its frame rate while the queen is out of view, and she is found within "
-            "search-bands frames of coming back (4 suits 4000x3000). A marker more than height/(search-bands+1) px "
-            "across may be missed. 1 = the whole frame every frame",
+            "search-bands frames of coming back (4 suits 4000x3000). A marker more than "
+            "height/(search-bands+1) px across may be missed. 1 = the whole frame every frame",
             1, whycomb::kMaxSearchBands, d.search_bands, kLive));
     g_object_class_install_property(
         gobject_class, PROP_OVERLAY,

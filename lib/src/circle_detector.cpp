@@ -120,7 +120,7 @@ struct Scanner {
     // While scan_frame examines a segment: the segment, and for the ring split, each of its
     // runs' index in `segments` beside their copies in `runs`.
     const detail::DarkSegments::Component* ring_component = nullptr;
-    int rows_begin = 0, rows_end = 0;  // the rows a full-frame pass reads
+    RowBand rows;  // the rows a full-frame pass reads, set by full_pass()
     std::vector<int> ring_index;
 
     // Set during a full-frame search that the caller lets split rings (the only search that
@@ -1018,8 +1018,8 @@ struct Scanner {
                 return ++got < wanted;  // enough: the rest of the frame is not read
             }
         } examiner(*this, img, any, thr, wanted);
-        const int rows = segments.segment(img, thr, examiner, rows_begin, rows_end);
-        stats.pixels_classified += static_cast<std::int64_t>(W) * rows;
+        const int read = segments.segment(img, thr, examiner, rows.begin, rows.end);
+        stats.pixels_classified += static_cast<std::int64_t>(W) * read;
         return examiner.got;
     }
 
@@ -1163,8 +1163,7 @@ struct CircleDetector::Impl {
                   int wanted) {
         ++s.stats.full_frame_passes;
         s.splitting = split_rings;
-        s.rows_begin = rows.begin;
-        s.rows_end = rows.end;
+        s.rows = rows;
         const int step = s.full_step();
         const int got = step == 1 ? s.scan_frame(img, any, thr, wanted)
                                   : s.scan(img, any, thr, Box{0, rows.begin, s.W - 1, rows.end - 1}, step, false, 0, 0,

@@ -221,8 +221,7 @@ void DarkSegments::resize_run_arrays(std::size_t n) {
     next_.resize(n);
 }
 
-template <class Take>
-void DarkSegments::walk(const Component& c, Take&& take_run) {
+void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out, std::vector<int>& index) {
     if (++call_ == 0) {  // wrapped: forget every earlier call's marks
         std::fill(taken_.begin(), taken_.end(), 0u);
         call_ = 1;
@@ -232,7 +231,8 @@ void DarkSegments::walk(const Component& c, Take&& take_run) {
     stack_.clear();
     const auto take = [&](int k) {
         taken_[k] = call_;
-        take_run(k);
+        out.push_back(runs_[k]);
+        index.push_back(k);
         stack_.push_back(k);
     };
     // As the span fill: the run popped last is searched next, the row above before the row
@@ -251,13 +251,6 @@ void DarkSegments::walk(const Component& c, Take&& take_run) {
     }
 }
 
-void DarkSegments::append_fill_order(const Component& c, std::vector<Run>& out, std::vector<int>& index) {
-    walk(c, [&](int k) {
-        out.push_back(runs_[k]);
-        index.push_back(k);
-    });
-}
-
 template <class Pixel>
 std::uint64_t DarkSegments::pixel_sum(const Component& c, const ImageViewT<Pixel>& image) {
     std::uint64_t sum = 0;
@@ -273,7 +266,6 @@ void DarkSegments::reserve(std::size_t runs, std::size_t components) {
     runs_.reserve(runs);
     if (parent_.size() < runs) resize_run_arrays(runs);
     taken_.reserve(runs);
-    stack_.reserve(runs / 4);  // a walk's pending runs: a quarter of the frame's is a large region
     slots_.reserve(components);
     ready_.reserve(components);
 }

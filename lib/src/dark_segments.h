@@ -6,11 +6,11 @@
 // goes, jumping between rows and re-reading pixels it has classified already, and a full-frame
 // pass spent most of its time there (docs/evaluation.md, Speed). This reads each pixel once,
 // in memory order, 64 at a time. A segment's moments and bounding box are integer sums, so
-// they come out as the fill's whatever the order (its pixel sum is taken on demand); a segment is handed on as soon as
-// the sweep has passed it and every segment before it, in the order a raster scan meets their
-// first pixels (the order the fill's scan examined them), so a pass that finds what it wants
-// stops reading the frame there; and `append_fill_order` gives a segment's runs in the order
-// the fill from its first pixel took them.
+// they come out as the fill's whatever the order (its pixel sum is taken on demand); a
+// segment is handed on as soon as the sweep has passed it and every segment before it, in the
+// order a raster scan meets their first pixels (the order the fill's scan examined them), so
+// a pass that finds what it wants stops reading the frame there; and `append_fill_order`
+// gives a segment's runs in the order the fill from its first pixel took them.
 #pragma once
 
 #include "whycomb/image_view.h"
@@ -88,9 +88,6 @@ private:
     }
     int row_start(int y) const { return row_start_[y - y_begin_]; }
     void resize_run_arrays(std::size_t n);
-    // The runs of a visited segment, each once, in the span fill's order, to `take_run(k)`.
-    template <class Take>
-    void walk(const Component& c, Take&& take_run);
     void join(int above, int run);
     int open_row(int y);
     void close_row(int y);

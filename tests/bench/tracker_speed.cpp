@@ -139,9 +139,9 @@ int main(int argc, char** argv) {
                     static_cast<long long>(tracker.detector_stats().pixels_classified));
     }
     // The same with the search cut into bands of rows (TrackerParams::search_bands), each frame
-    // reading one: the mean over a round of the bands and its slowest frame (a live camera's
+    // reading one, and with one threshold per frame (threshold_attempts 1: the sweep goes on in
+    // the next frame): the mean over a round of the bands and its slowest frame (a live camera's
     // budget); the pixel count is the last band's.
-    // With one threshold per frame (threshold_attempts 1: the sweep goes on in the next frame).
     const int settings[][2] = {{6, 4}, {6, 8}, {6, 16}, {1, 1}, {1, 4}, {1, 8}};  // attempts, bands
     for (const auto& [attempts, bands] : settings) {
         TrackerParams tp;
