@@ -3,6 +3,10 @@ executable('detector_accuracy', 'detector_accuracy.cpp',
   include_directories : include_directories('../unit'),
   dependencies : [whycomb_dep])
 executable('tracker_speed', 'tracker_speed.cpp', dependencies : [whycomb_io_dep])
+# The segmentation alone: an internal part (lib/src), as the unit tests include it.
+executable('segment_speed', 'segment_speed.cpp',
+  include_directories : include_directories('../../lib/src'),
+  dependencies : [whycomb_dep])
 
 # WhyCode against AprilTag and ArUco (docs/evaluation.md). Built when both are installed:
 # apt-get install libapriltag-dev libopencv-contrib-dev (not in tests/deps.sh: the contrib
