@@ -799,9 +799,9 @@ void install_properties(GObjectClass* gobject_class) {
         g_param_spec_double(
             "max-radius", "Maximum radius",
             "Largest marker radius considered, in px; 0 = no limit. In a hive, about 1.5 times the "
-            "marker's radius rejects comb cells (twice the marker) before any other test and "
-            "bounds the work spent on large dark regions; without it the tracker tells cells by "
-            "the comb lattice around them",
+            "marker's radius rejects comb cells (twice the marker) before any other test (a "
+            "lost marker's search still splits a ring from a worker touching it, held to this "
+            "size); without it the tracker tells cells by the comb lattice around them",
             0, whycomb::kMaxRadiusPx, d.detector.max_radius, kLive));
     g_object_class_install_property(
         gobject_class, PROP_THRESHOLD_ATTEMPTS,

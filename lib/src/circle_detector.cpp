@@ -408,7 +408,18 @@ struct Scanner {
         const double min_px = p.min_segment_pixels;
         if (!o.complete || o.m.n < min_px) { ++stats.rejected_size; return false; }
         const double diameter = std::max(o.width(), o.height());
-        if (diameter > 2.0 * max_radius() + 2.0) { ++stats.rejected_size; return false; }
+        if (diameter > 2.0 * max_radius() + 2.0) {
+            // Too large for a marker as a whole, but a ring merged with a worker touching it is
+            // too: its centre is still a hole of the segment, and the split bounds what it finds
+            // by max_radius (without that, setting max_radius turned the split off).
+            if (p.split_touching_rings && splitting && split(img, any, ring, thr, out)) {
+                ++stats.split_rings;
+                ++stats.accepted;
+                return true;
+            }
+            ++stats.rejected_size;
+            return false;
+        }
         if (diameter < 1.6 * p.min_radius) { ++stats.rejected_size; return false; }  // cheap pre-check
         if (o.width() < 3 || o.height() < 3) { ++stats.rejected_size; return false; }
 
@@ -470,7 +481,9 @@ struct Scanner {
         const double f_in = inner_area_fraction(p.family);
         const double expected_ratio = ring_to_centre();
         const double min_core = std::max({3.0, p.min_segment_pixels * 0.3, 0.5 * f_in * M_PI * p.min_radius * p.min_radius});
-        const double max_core = o.m.n / expected_ratio * 2 + 16;
+        double max_core = o.m.n / expected_ratio * 2 + 16;
+        // The largest marker's centre, with room for blur and the threshold.
+        if (p.max_radius > 0) max_core = std::min(max_core, 1.5 * f_in * M_PI * p.max_radius * p.max_radius + 16);
         if (o.m.n < expected_ratio * min_core) return false;  // too small to hold a ring
         const Box inside{o.min_x + 1, o.min_y + 1, o.max_x - 1, o.max_y - 1};
         const Label dark_stamp = static_cast<Label>((epoch << kEpochShift) | kDark);
@@ -639,6 +652,7 @@ struct Scanner {
         edge_points.resize(kept);
         if (static_cast<int>(kept) < kRays / 2 || !fit_ellipse(edge_points, cx, cy, r0, e)) return false;
         if (!(e.a < 1.5 * r0 && e.b > 0.5)) return false;
+        if (p.max_radius > 0 && e.a > p.max_radius + 1) return false;  // as examine()'s size test
 
         Moments rm;
         double rsum = 0;

@@ -138,6 +138,18 @@ int main(int argc, char** argv) {
                     threads, threads > 1 ? "s" : "", lost_ms,
                     static_cast<long long>(tracker.detector_stats().pixels_classified));
     }
+    // The same with the marker's size known (max_radius 16, as README's live camera sets it):
+    // comb cells are rejected by size, and only rings merged with a neighbour are split.
+    for (const int threads : thread_counts) {
+        TrackerParams tp;
+        tp.detector.threads = threads;
+        tp.detector.max_radius = 16;
+        Tracker tracker(tp);
+        const double lost_ms = time_ms([&] { tracker.process(empty.view()); }, 3);
+        std::printf("| tracker, frame without the marker (lost: full sweep, rings split), max-radius 16, %d thread%s | %.2f | %lld |\n",
+                    threads, threads > 1 ? "s" : "", lost_ms,
+                    static_cast<long long>(tracker.detector_stats().pixels_classified));
+    }
     // The same with the search cut into bands of rows (TrackerParams::search_bands), each frame
     // reading one, and with one threshold per frame (threshold_attempts 1: the sweep goes on in
     // the next frame): the mean over a round of the bands and its slowest frame (a live camera's

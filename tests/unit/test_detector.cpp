@@ -435,13 +435,25 @@ TEST(Detector, ARingTouchingADarkNeighbourIsSplitFromIt) {
         CircleDetector whole(p);
         EXPECT_TRUE(whole.detect(img.view()).empty()) << "the ring must touch the worker";
 
-        CircleDetector det;
-        const std::vector<Detection> d = det.detect(img.view());
-        ASSERT_EQ(d.size(), 1u);
-        EXPECT_EQ(det.stats().split_rings, 1);
-        EXPECT_LT(std::hypot(d[0].x - pose.x, d[0].y - pose.y), 0.25);
-        EXPECT_NEAR(d[0].outer.a, pose.radius, 0.6);
-        EXPECT_EQ(d[0].id, 1);
+        // The same with the marker's size known (max_radius, as a hive set-up gives it): the
+        // ring and the worker together are far larger, yet the ring is split from her. Below
+        // the marker's size nothing is found.
+        for (const double max_radius : {0.0, 16.0, 9.0}) {
+            SCOPED_TRACE("max_radius " + std::to_string(max_radius));
+            DetectorParams q;
+            q.max_radius = max_radius;
+            CircleDetector det(q);
+            const std::vector<Detection> d = det.detect(img.view());
+            if (max_radius == 9.0) {
+                EXPECT_TRUE(d.empty());
+                continue;
+            }
+            ASSERT_EQ(d.size(), 1u);
+            EXPECT_EQ(det.stats().split_rings, 1);
+            EXPECT_LT(std::hypot(d[0].x - pose.x, d[0].y - pose.y), 0.25);
+            EXPECT_NEAR(d[0].outer.a, pose.radius, 0.6);
+            EXPECT_EQ(d[0].id, 1);
+        }
     }
 }
 
