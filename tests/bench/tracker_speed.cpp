@@ -139,7 +139,8 @@ int main(int argc, char** argv) {
                     static_cast<long long>(tracker.detector_stats().pixels_classified));
     }
     // The same with the marker's size known (max_radius 16, as README's live camera sets it):
-    // comb cells are rejected by size, and only rings merged with a neighbour are split.
+    // comb cells are rejected as rings by size, and larger segments are only searched for a
+    // ring merged with a neighbour (the split).
     for (const int threads : thread_counts) {
         TrackerParams tp;
         tp.detector.threads = threads;
