@@ -704,6 +704,13 @@ struct Tracker::Impl {
         // marker was scores as faintly (followed for 39 frames on falsepos seed 4).
         if (kernel_ok && fusion && !lost && m.score < kWeakKernel && !(body.valid && body.score >= kFaintBodyScore))
             kernel_ok = false;
+        // Nor a faint edge that does not look like her print at all, unless her surroundings
+        // match as they do while she is held: a cut to a shot without her can leave the comb
+        // where it was, and a curled larva by her last place was followed for 65 frames
+        // (falsepos seed 38: edge 0.28, print 0.04, surroundings 0.68 in the first frame).
+        if (kernel_ok && fusion && !lost && m.score < kWeakKernel && !(body.valid && body.score >= kBodyScore) &&
+            print_correlation(s, img, m) < kFaintPrint)
+            kernel_ok = false;
         if (!kernel_ok) {
             // The patch was taken where she was last reported: this is its step since.
             if (body.valid && s.hide_speed() > 0) {
@@ -863,6 +870,10 @@ struct Tracker::Impl {
     static constexpr double kFarWindowRadii = 8.0;    // widest kernel search for a lost marker
     static constexpr double kFarScore = 0.65;         // edge score to re-acquire it far away
     static constexpr double kReacquireAppearance = 0.2;  // print correlation to take it back
+    // Print correlation under which a faint edge of a followed marker is not hers where her
+    // surroundings match under kBodyScore: of 258 faint edges within 7 px of her on seven
+    // sequences 22 read under it, one with surroundings under kBodyScore (docs/evaluation.md).
+    static constexpr double kFaintPrint = 0.1;
     static constexpr double kCutAppearance = 0.6;        // ... after a cut
 };
 

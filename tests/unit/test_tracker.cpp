@@ -609,6 +609,29 @@ TEST(Tracker, AHiddenQueenIsNotHeldIntoAShotWithoutHer) {
     EXPECT_EQ(false_reports, 0) << "held on into the shot without her";
 }
 
+// `falsepos` seed 38: a worker covers the queen's marker from frame 486 on, and in frame 491
+// the view is cut to a shot without her in which the comb stays where it was. The edge kernel
+// finds a faint edge by her last place (0.28) that looks nothing like her print (0.04), and her
+// surroundings, mostly comb, still match at 0.68: it was followed onto a curled larva for the
+// whole shot (65 frames). Now it is lost at the cut.
+TEST(Tracker, AFaintEdgeUnlikeHerPrintIsNotFollowedIntoAShotWithoutHer) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::FalsePos);
+    cfg.seed = 38;
+    Tracker fusion;
+    int covered = 0, false_reports = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 480, 482, 500, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (!truth.marker_present) {
+            if (m.state != TrackState::Lost) ++false_reports;
+            return;
+        }
+        ASSERT_NE(m.state, TrackState::Lost) << "frame " << f;
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f;
+        if (truth.visible < 0.95) ++covered;
+    }));
+    EXPECT_GE(covered, 3) << "the worker must cover part of the marker before the cut for this test to mean anything";
+    EXPECT_EQ(false_reports, 0) << "followed into the shot without her";
+}
+
 // A queen walks on under a large worker that stands still: once it covers the marker, the patch
 // around her is mostly the worker and stands still too. She does not stop dead, so the tracker
 // declares her lost rather than report the worker's place.
