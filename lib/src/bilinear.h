@@ -19,16 +19,4 @@ bool bilinear(const ImageViewT<Pixel>& img, double x, double y, double& out) {
     return true;
 }
 
-// The same value for a point known to lie inside the image with its right and lower
-// neighbours (x <= width - 2, y <= height - 2): no bounds test, for loops that checked their
-// whole reach once.
-template <class Pixel>
-double bilinear_inside(const ImageViewT<Pixel>& img, double x, double y) {
-    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
-    const double fx = x - x0, fy = y - y0;
-    const Pixel* r0 = img.row(y0);
-    const Pixel* r1 = img.row(y0 + 1);
-    return (r0[x0] * (1 - fx) + r0[x0 + 1] * fx) * (1 - fy) + (r1[x0] * (1 - fx) + r1[x0 + 1] * fx) * fy;
-}
-
 }  // namespace whycomb::detail

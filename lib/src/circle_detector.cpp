@@ -612,27 +612,17 @@ struct Scanner {
         edge_points.clear();
         const double step = 0.25;
         std::int64_t samples = 0;
-        const auto& dirs = ray_dirs();
-        // Most holes lie well inside the frame: when the rays' whole reach does, with a pixel
-        // to spare, their samples skip bilinear()'s bounds test (the same values).
-        const double ray_reach = 1.8 * r0 + 2;
-        const bool inside = cx - ray_reach >= 0 && cy - ray_reach >= 0 && cx + ray_reach <= W - 2 &&
-                            cy + ray_reach <= H - 2;
         for (int i = 0; i < kRays; ++i) {
             // Bit-reversed order spreads the first rays around: after eight, a hole with almost
             // no ring around it (a comb cell between thin walls) is given up.
             const int k = ((i & 1) << 4) | ((i & 2) << 2) | (i & 4) | ((i & 8) >> 2) | ((i & 16) >> 4);
             if (i == 8 && edge_points.size() < 3) break;
-            const double dx = dirs[k][0], dy = dirs[k][1];
+            const double dx = ray_dirs()[k][0], dy = ray_dirs()[k][1];
             double prev = -1, dark_from = -1;
             for (double f = 0.5 * r0; f <= 1.8 * r0; f += step) {
                 double v;
                 ++samples;
-                if (inside) {
-                    v = detail::bilinear_inside(img, cx + f * dx, cy + f * dy);
-                } else if (!detail::bilinear(img, cx + f * dx, cy + f * dy, v)) {
-                    break;
-                }
+                if (!detail::bilinear(img, cx + f * dx, cy + f * dy, v)) break;
                 if (v < thr && dark_from < 0) dark_from = f;
                 if (dark_from >= 0 && prev >= 0 && prev < thr && v >= thr) {
                     // The ring is 0.4 R wide: a thinner dark line is a cell wall or a leg.
