@@ -126,6 +126,8 @@ struct Scanner {
     // Set during a full-frame search that the caller lets split rings (the only search that
     // does: near a followed marker the tracker's kernels see through a worker touching it).
     bool splitting = false;
+    // The radii of the markers the caller follows (its search hints'), owned by the detector.
+    const std::vector<double>* followed_radii = nullptr;
     // A pass of a parallel sweep stops early once an earlier pass has found all that was
     // wanted (its result would be thrown away): the sweep's index of this pass and of the
     // earliest such pass so far.
@@ -712,9 +714,10 @@ struct Scanner {
         const MarkerProfile profile = measure_profile(any, e, p.family, thr);
         if (profile.ring_dark < p.min_profile) return false;
         const double mean_bright = hole.value_sum / in.m.n;
-        const CodeReading cr = reader.read(any, e, mean_dark, mean_bright);
-        if (cr.id == 0 || cr.confidence < p.covered_min_code_confidence || cr.purity < p.covered_min_code_purity)
-            return false;
+        CodeReading cr = reader.read(any, e, mean_dark, mean_bright);
+        const bool whole_code =
+            cr.id != 0 && cr.confidence >= p.covered_min_code_confidence && cr.purity >= p.covered_min_code_purity;
+        if (!whole_code && !(p.read_visible_code && of_followed_size(e.a))) return false;
         // Where the rim is seen, the ring must show its full width (0.6-1 R) inside it.
         std::uint32_t rays = 0;
         int full_width = 0;
@@ -737,6 +740,14 @@ struct Scanner {
         // And its edge as round there as a whole marker's must be all round (verify()).
         const double rms = std::sqrt(sq / static_cast<double>(edge_points.size()));
         if (!(rms <= p.edge_rms_abs + p.edge_rms_px / e.a)) return false;
+        // The cover may lie over the teeth that tell the whole code apart (`falsepos` seed 37:
+        // the upper half of the marker under a worker): then read those where the rim shows.
+        if (!whole_code) {
+            cr = reader.read(any, e, mean_dark, mean_bright, rays);
+            if (cr.id == 0 || cr.confidence < p.covered_min_visible_code_confidence ||
+                cr.purity < p.covered_min_code_purity)
+                return false;
+        }
         const Appearance a =
             appearance_match(any, e, cr.angle, p.family, p.bits, reader.necklace().word(cr.id), rays);
         // The rays that reached the paper must also find the sticker's cut edge beyond it.
@@ -762,10 +773,23 @@ struct Scanner {
         out.teeth_appearance = a.teeth;
         out.rim_step = a.rim;
         out.visible_rays = rays;
+        out.code_read_where_seen = !whole_code;
         out.inner_pixels = static_cast<std::int64_t>(in.m.n);
         ++stats.partly_covered;
+        if (!whole_code) ++stats.visible_code;
         return true;
     }
+
+    // A code read where the rim shows tells a followed marker's angle, not a marker from a
+    // look-alike (Detection::code_read_where_seen), so it is tried only at the size of a marker
+    // the caller follows, within what the tracker's association allows.
+    bool of_followed_size(double a) const {
+        if (!followed_radii) return false;
+        for (const double r : *followed_radii)
+            if (std::abs(a / r - 1.0) <= kFollowedSizeTolerance) return true;
+        return false;
+    }
+    static constexpr double kFollowedSizeTolerance = 0.3;
 
     // The checks shared by every candidate: ring `rm` (pixel sum `ring_sum`) around the bright
     // centre `centre`, whose runs are the last in the run store. Returns the counter of the
@@ -1104,6 +1128,7 @@ struct CircleDetector::Impl {
     std::vector<std::unique_ptr<Scanner>> workers;
     std::vector<PassResult> results;
     std::vector<Detection> prior;
+    std::vector<double> followed_radii;  // this call's hints' radii (Scanner::followed_radii)
 
     // One planned pass of the sweep: its threshold and where the sweep stands after it.
     struct PlannedPass {
@@ -1120,6 +1145,8 @@ struct CircleDetector::Impl {
         p = params;
         main.configure(p);
         main.found.reserve(p.max_markers);
+        main.followed_radii = &followed_radii;
+        followed_radii.reserve(static_cast<std::size_t>(p.max_markers));
         for (auto& w : workers) w->configure(p);
         const int cores = static_cast<int>(std::thread::hardware_concurrency());  // 0: unknown
         threads = std::clamp(p.threads > 0 ? p.threads : cores, 1, p.threshold_attempts);
@@ -1214,6 +1241,7 @@ struct CircleDetector::Impl {
         while (static_cast<int>(workers.size()) < pool->size()) {
             workers.push_back(std::make_unique<Scanner>());
             workers.back()->configure(p);
+            workers.back()->followed_radii = &followed_radii;
         }
         if (results.empty()) {
             results.resize(plan.size());
@@ -1335,6 +1363,9 @@ struct CircleDetector::Impl {
     template <class Pixel>
     void detect(const ImageViewT<Pixel>& img, const ImageView& any, const std::vector<SearchHint>& hints,
                 bool full_frame, int max_passes, bool split_rings, int marker_threshold) {
+        followed_radii.clear();
+        for (const SearchHint& h : hints)
+            if (h.radius > 0) followed_radii.push_back(h.radius);
         for (const SearchHint& h : hints) {
             if (static_cast<int>(main.found.size()) >= p.max_markers) break;
             main.near(img, any, h, global_threshold);  // checks the hint itself
@@ -1368,6 +1399,7 @@ DetectorStats& DetectorStats::operator+=(const DetectorStats& o) {
     accepted += o.accepted;
     split_rings += o.split_rings;
     partly_covered += o.partly_covered;
+    visible_code += o.visible_code;
     return *this;
 }
 
@@ -1401,6 +1433,7 @@ std::string validate(const DetectorParams& p) {
         {"covered_min_rim", p.covered_min_rim},
         {"covered_min_code_confidence", p.covered_min_code_confidence},
         {"covered_min_code_purity", p.covered_min_code_purity},
+        {"covered_min_visible_code_confidence", p.covered_min_visible_code_confidence},
         {"local_window_radii", p.local_window_radii},
     };
     for (const auto& [name, v] : numbers)
@@ -1435,7 +1468,8 @@ std::string validate(const DetectorParams& p) {
     if (!(p.covered_min_print >= -1 && p.covered_min_print <= 1)) return "covered_min_print must be -1..1";
     if (!(p.covered_min_rim >= 0 && p.covered_min_rim <= 2)) return "covered_min_rim must be 0..2";
     if (!(p.covered_min_code_confidence >= 0 && p.covered_min_code_confidence <= 1) ||
-        !(p.covered_min_code_purity >= 0 && p.covered_min_code_purity <= 1))
+        !(p.covered_min_code_purity >= 0 && p.covered_min_code_purity <= 1) ||
+        !(p.covered_min_visible_code_confidence >= 0 && p.covered_min_visible_code_confidence <= 1))
         return "covered code settings must be 0..1";
     return {};
 }

@@ -1,9 +1,11 @@
 #include "whycomb/code_reader.h"
 
+#include "whycomb/appearance.h"
 #include "whycomb/marker_geometry.h"
 
 #include "bilinear.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -20,7 +22,8 @@ constexpr std::array<double, kRadii> kRadiusFractions = {0.41, 0.47, 0.53};
 
 template <class Pixel>
 CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, const Ellipse& e,
-                      double dark, double bright, double min_confidence) {
+                      double dark, double bright, double min_confidence, std::uint32_t visible_rays) {
+    const bool masked = visible_rays != ~0u;
     const double reference = std::isfinite(dark) && std::isfinite(bright) ? bright - dark : 0.0;
     const int bits = necklace.bits();
     const int halves = 2 * bits;
@@ -35,7 +38,9 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
     // mean, which the decoding uses.
     thread_local std::array<std::vector<double>, kRadii> rings;
     thread_local std::vector<double> signal;
+    thread_local std::vector<char> seen;  // sample k lies in a visible direction
     signal.assign(static_cast<std::size_t>(n), 0.0);
+    seen.assign(static_cast<std::size_t>(n), 1);
     for (auto& r : rings) r.assign(static_cast<std::size_t>(n), 0.0);
     for (int k = 0; k < n; ++k) {
         // Walk towards decreasing image angle: the order in which the bits are printed.
@@ -52,6 +57,15 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
             sum += s;
         }
         signal[static_cast<std::size_t>(k)] = sum / kRadii;
+        if (masked) {
+            // Seen when the rays on both sides of its direction found the rim: a ray only
+            // tells that the cover ends somewhere before the next one, and the cover's edge
+            // across the annulus would read as a code edge.
+            const double dx = e.a * ct * ux + e.b * st * vx, dy = e.a * ct * uy + e.b * st * vy;
+            const double dir = std::atan2(dy, dx), half_ray = M_PI / 32;
+            seen[static_cast<std::size_t>(k)] = (visible_rays >> visible_ray(dir - half_ray) & 1u) &&
+                                                (visible_rays >> visible_ray(dir + half_ray) & 1u);
+        }
     }
     CodeReading out;
 
@@ -65,19 +79,24 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
     double phase = std::arg(z) / (2.0 * M_PI) * kSamplesPerHalfCell;
     if (phase < 0) phase += kSamplesPerHalfCell;
 
-    // Mean brightness of the middle half of each half-cell.
+    // Mean brightness of the middle half of each half-cell, of its samples in visible
+    // directions; it is seen when they are at least half of them.
+    std::array<bool, 2 * geometry::kMaxBits> half_seen{};
     auto half_cells = [&](const std::vector<double>& sig, std::array<double, 2 * geometry::kMaxBits>& out_h,
                           int margin) {
         for (int j = 0; j < halves; ++j) {
             const double start = phase + j * kSamplesPerHalfCell;
             double sum = 0;
-            int cnt = 0;
+            int cnt = 0, total = 0;
             for (int q = margin; q < kSamplesPerHalfCell - margin; ++q) {
                 const int k = static_cast<int>(std::floor(start + q + 0.5)) % n;
+                ++total;
+                if (!seen[static_cast<std::size_t>(k)]) continue;
                 sum += sig[static_cast<std::size_t>(k)];
                 ++cnt;
             }
-            out_h[static_cast<std::size_t>(j)] = sum / cnt;
+            out_h[static_cast<std::size_t>(j)] = cnt > 0 ? sum / cnt : NAN;
+            half_seen[static_cast<std::size_t>(j)] = 2 * cnt >= total;
         }
     };
     std::array<double, 2 * geometry::kMaxBits> h{};
@@ -88,13 +107,89 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
         hi = std::max(hi, h[static_cast<std::size_t>(j)]);
     }
     const double contrast = reference > 0 ? reference : hi - lo;
-    if (!(contrast > 0) || !(hi > lo)) return out;
+    if (!(contrast > 0) || (!masked && !(hi > lo))) return out;
 
     // For both cell alignments p, soft bits d_m = first half - second half (positive = bit 1);
     // correlate with every ID at every rotation.
     double best = -1e300, second = -1e300;
     int best_id = 0, best_rot = 0, best_p = 0;
-    for (int p = 0; p < 2; ++p) {
+    if (masked) {
+        // Part of the annulus is covered, perhaps all of some half-cells and a bit with them: the
+        // seen samples are correlated (ZNCC) with each ID's printed pattern at every shift. The
+        // runner-up is another ID or a shift at least half a half-cell away, so the confidence
+        // is how much better the best reads than any other way to lay the code over what shows.
+        // Prefix sums over two turns of the seen samples and their values: a half-cell's sums at
+        // any shift in two lookups.
+        thread_local std::vector<double> value_sum, seen_count;
+        value_sum.assign(static_cast<std::size_t>(2 * n + 1), 0.0);
+        seen_count.assign(static_cast<std::size_t>(2 * n + 1), 0.0);
+        double sx = 0, sxx = 0;
+        for (int i = 0; i < 2 * n; ++i) {
+            const auto k = static_cast<std::size_t>(i % n);
+            const double v = seen[k] ? signal[k] : 0.0;
+            value_sum[static_cast<std::size_t>(i) + 1] = value_sum[static_cast<std::size_t>(i)] + v;
+            seen_count[static_cast<std::size_t>(i) + 1] = seen_count[static_cast<std::size_t>(i)] + (seen[k] ? 1 : 0);
+            if (i < n) { sx += v; sxx += v * v; }
+        }
+        const double n_seen = seen_count[static_cast<std::size_t>(n)];
+        if (!(reference > 0) || n_seen < kSamplesPerHalfCell) return out;
+        const double var_x = sxx - sx * sx / n_seen;
+        if (!(var_x > 0)) return out;
+        thread_local std::vector<double> score_of;
+        score_of.assign(static_cast<std::size_t>(n), 0.0);
+        int best_shift = 0;
+        double best_amplitude = 0;
+        for (int id = 1; id <= necklace.count(); ++id) {
+            const std::uint32_t c = necklace.word(id);
+            double id_best = -1e300, id_amplitude = 0;
+            int id_shift = 0;
+            for (int sh = 0; sh < n; ++sh) {
+                // Canonical half-cell j spans samples sh + j K .. sh + (j + 1) K; printed +1
+                // white, -1 black (bit 1: white then black).
+                double se = 0, sxe = 0;
+                for (int j = 0; j < halves; ++j) {
+                    const auto from = static_cast<std::size_t>((sh + j * kSamplesPerHalfCell) % n);
+                    const auto to = from + kSamplesPerHalfCell;
+                    const bool bit = (c >> (bits - 1 - j / 2)) & 1u;
+                    const double sign = bit == (j % 2 == 0) ? 1.0 : -1.0;
+                    se += sign * (seen_count[to] - seen_count[from]);
+                    sxe += sign * (value_sum[to] - value_sum[from]);
+                }
+                const double var_e = n_seen - se * se / n_seen;
+                const double cov = sxe - sx * se / n_seen;
+                const double z = var_e > 0 ? cov / std::sqrt(var_x * var_e) : 0.0;
+                score_of[static_cast<std::size_t>(sh)] = z;
+                if (z > id_best) {
+                    id_best = z;
+                    id_shift = sh;
+                    id_amplitude = var_e > 0 ? cov / var_e : 0.0;  // half of white less black
+                }
+            }
+            // This ID's best away from its own peak, then the ranking against the other IDs.
+            double id_second = -1e300;
+            for (int sh = 0; sh < n; ++sh) {
+                const int dist = std::min((sh - id_shift + n) % n, (id_shift - sh + n) % n);
+                if (4 * dist >= 3 * kSamplesPerHalfCell) id_second = std::max(id_second, score_of[static_cast<std::size_t>(sh)]);
+            }
+            if (id_best > best) {
+                second = std::max(best, id_second);
+                best = id_best; best_id = id; best_shift = id_shift;
+                best_amplitude = id_amplitude;
+            } else {
+                second = std::max(second, id_best);
+            }
+        }
+        // A correlation does not see contrast: the gap counts in proportion to how much of the
+        // print's contrast the pattern found has (a plain ring's noise correlates too).
+        const double gap = best - second;
+        best = std::clamp(2 * best_amplitude / reference, 0.0, 1.0) * gap;
+        second = 0;
+        // Half-cells counted from the shift found: canonical cell 0 starts there.
+        phase = best_shift;
+        best_rot = 0;
+        best_p = 0;
+    }
+    for (int p = 0; p < 2 && !masked; ++p) {
         std::array<double, geometry::kMaxBits> d{};
         for (int m = 0; m < bits; ++m)
             d[static_cast<std::size_t>(m)] =
@@ -120,7 +215,8 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
     }
     // Half the score gap to the runner-up hypothesis (any other ID, rotation or cell alignment):
     // for a competitor one bit away it is that bit's half-cell contrast, 1 for a clean code.
-    const double margin = 0.5 * (best - second);
+    // Read where it shows, the gap between the two correlations.
+    const double margin = masked ? best : 0.5 * (best - second);
     out.confidence = std::max(0.0, std::min(1.0, margin));
     // Canonical cell 0 starts where read cell (-r mod bits) starts.
     const int cell0 = (bits - best_rot) % bits;
@@ -165,8 +261,11 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
                 const bool bit = (word >> (bits - 1 - (m + best_rot) % bits)) & 1u;
                 const double first = (hr[static_cast<std::size_t>((2 * m + best_p) % halves)] - dark) / reference;
                 const double second = (hr[static_cast<std::size_t>((2 * m + 1 + best_p) % halves)] - dark) / reference;
-                // Bit 1: white then black; bit 0: black then white.
-                purity = std::min(purity, bit ? std::min(first, 1 - second) : std::min(1 - first, second));
+                // Bit 1: white then black; bit 0: black then white. Hidden half-cells say nothing.
+                if (half_seen[static_cast<std::size_t>((2 * m + best_p) % halves)])
+                    purity = std::min(purity, bit ? first : 1 - first);
+                if (half_seen[static_cast<std::size_t>((2 * m + 1 + best_p) % halves)])
+                    purity = std::min(purity, bit ? 1 - second : second);
             }
         }
         out.purity = std::max(0.0, purity);
@@ -180,10 +279,12 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
 CodeReader::CodeReader(int bits, int min_hamming, double min_confidence)
     : necklace_(bits, min_hamming), min_confidence_(min_confidence) {}
 
-CodeReading CodeReader::read(const ImageView& image, const Ellipse& outer, double dark, double bright) const {
+CodeReading CodeReader::read(const ImageView& image, const Ellipse& outer, double dark, double bright,
+                             std::uint32_t visible_rays) const {
     if (image.empty() || !(outer.a > 0) || !(outer.b > 0)) return {};
-    if (image.format == PixelFormat::Gray8) return read_impl(necklace_, image.as8(), outer, dark, bright, min_confidence_);
-    return read_impl(necklace_, image.as16(), outer, dark, bright, min_confidence_);
+    if (image.format == PixelFormat::Gray8)
+        return read_impl(necklace_, image.as8(), outer, dark, bright, min_confidence_, visible_rays);
+    return read_impl(necklace_, image.as16(), outer, dark, bright, min_confidence_, visible_rays);
 }
 
 }  // namespace whycomb

@@ -495,7 +495,7 @@ struct Tracker::Impl {
         // A slot that started on a look-alike (the marker hidden in the first frames) must not
         // keep it: a detection that reads far better than what a slot follows takes the slot.
         for (std::size_t k = 0; k < dets.size(); ++k) {
-            if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
+            if (used[k] || !may_start(k)) continue;
             Slot* weakest = nullptr;
             for (Slot& s : slots)
                 if (s.active && (!weakest || s.peak_quality < weakest->peak_quality)) weakest = &s;
@@ -533,13 +533,22 @@ struct Tracker::Impl {
             int best = -1;
             double best_q = -1;
             for (std::size_t k = 0; k < dets.size(); ++k) {
-                if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
+                if (used[k] || !may_start(k)) continue;
                 const double q = quality(dets[k]);
                 if (q > best_q) { best_q = q; best = static_cast<int>(k); }
             }
             if (best < 0) break;
             start_track(si, static_cast<std::size_t>(best), img);
         }
+    }
+
+    // Whether detection k may start a track or take a slot from what it follows: the target's ID
+    // when one is set, and a code read whole. A code read only where a cover leaves the rim
+    // (Detection::code_read_where_seen) names a followed marker whose ID and size are known; on
+    // its own, a look-alike 2.3 times her size read that way in a marker-free hive before the
+    // detector kept such readings to followed sizes (docs/method.md).
+    bool may_start(std::size_t k) const {
+        return !(p.target_id > 0 && dets[k].id != p.target_id) && !dets[k].code_read_where_seen;
     }
 
     // Free slot `si` starts a track on detection k.
@@ -561,7 +570,7 @@ struct Tracker::Impl {
         if (free == 0) return;
         ranked.clear();
         for (std::size_t k = 0; k < dets.size(); ++k) {
-            if (used[k] || (p.target_id > 0 && dets[k].id != p.target_id)) continue;
+            if (used[k] || !may_start(k)) continue;
             if (std::isnan(dets[k].appearance)) measure_appearance(dets[k], img);
             if (dets[k].appearance >= p.min_appearance && !comb_cell(k)) ranked.push_back(k);
         }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <random>
 
@@ -460,9 +461,11 @@ TEST(Detector, ARingTouchingADarkNeighbourIsSplitFromIt) {
 // A worker over one side of the marker that also covers part of its white centre (4000x3000
 // seed 7, frame 14): the ring and centre tests count her in, so the marker is verified from the
 // outer edge on the rays that reach the paper, the code, and the print where its rim is seen.
-// Where she hides the half of the code that tells its reading, it must stay unreported.
+// Where she also hides teeth that the whole code's reading needs, the code of the marker
+// followed is read where the rim shows (read_visible_code): without that, two of the sixteen
+// sides are found.
 TEST(Detector, AMarkerWithPartOfItsCentreCoveredIsFoundFromWhatShows) {
-    int found = 0;
+    int found = 0, found_whole_code = 0;
     for (int side = 0; side < 16; ++side) {
         SCOPED_TRACE("worker at " + std::to_string(22.5 * side + 10) + " degrees");
         Canvas c(180, 180, 150);
@@ -487,16 +490,30 @@ TEST(Detector, AMarkerWithPartOfItsCentreCoveredIsFoundFromWhatShows) {
         CircleDetector whole(p);
         if (!whole.detect(img.view()).empty()) continue;  // she leaves enough of the centre
 
+        // The code is read where the rim shows only for a marker the caller follows: its last
+        // place and size, as a tracker gives them.
+        SearchHint followed;
+        followed.x = pose.x + 3;
+        followed.y = pose.y - 2;
+        followed.radius = pose.radius;
+        DetectorParams q;
+        q.read_visible_code = false;
+        CircleDetector whole_code(q);
+        found_whole_code += !whole_code.detect(img.view(), {followed}).empty();
+        CircleDetector unfollowed;
+        EXPECT_EQ(unfollowed.detect(img.view()).size(), whole_code.detect(img.view()).size());
+
         CircleDetector det;
-        const std::vector<Detection> d = det.detect(img.view());
+        const std::vector<Detection> d = det.detect(img.view(), {followed});
         ASSERT_LE(d.size(), 1u);
         if (d.empty()) continue;
         ++found;
         EXPECT_TRUE(d[0].partly_covered());
         EXPECT_EQ(det.stats().partly_covered, 1);
+        EXPECT_EQ(det.stats().visible_code, d[0].code_read_where_seen ? 1 : 0);
         // Her blurred edge bends the rays beside her: less exact than a whole marker's fit.
         EXPECT_LT(std::hypot(d[0].x - pose.x, d[0].y - pose.y), 1.0);
-        EXPECT_NEAR(d[0].outer.a, pose.radius, 0.8);
+        EXPECT_NEAR(d[0].outer.a, pose.radius, 1.2);
         EXPECT_EQ(d[0].id, 1);
         EXPECT_LT(angle_error(d[0].angle, pose.angle), 0.4);
         EXPECT_GE(d[0].appearance, 0.9);
@@ -504,8 +521,9 @@ TEST(Detector, AMarkerWithPartOfItsCentreCoveredIsFoundFromWhatShows) {
         EXPECT_GE(rays, 16);
         EXPECT_LE(rays, 24) << "her side is not seen";
     }
-    // From most other sides she hides the half of the code that tells its reading.
-    EXPECT_GE(found, 2);
+    std::printf("found from %d of 16 sides, %d with the whole code read\n", found, found_whole_code);
+    EXPECT_EQ(found_whole_code, 2);
+    EXPECT_GE(found, 8);
 }
 
 namespace {

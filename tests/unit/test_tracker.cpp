@@ -632,6 +632,33 @@ TEST(Tracker, AFaintEdgeUnlikeHerPrintIsNotFollowedIntoAShotWithoutHer) {
     EXPECT_EQ(false_reports, 0) << "followed into the shot without her";
 }
 
+// `falsepos` seed 37 cuts in frame 428 to a shot where the queen is 336 px away under a leaving
+// worker. In frame 430, 39 % of her marker shows: the ring split fits her edge within 0.3 px,
+// but the worker covers the teeth that the whole code's reading needs. Read where her rim shows
+// (DetectorParams::read_visible_code), her code takes the track there, two frames before it
+// would be read whole.
+TEST(Tracker, AQueenHalfHiddenRightAfterACutIsFoundFromTheCodeThatShows) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::FalsePos);
+    cfg.seed = 37;
+    for (const bool read_visible_code : {true, false}) {
+        SCOPED_TRACE(read_visible_code ? "code read where it shows" : "whole code only");
+        TrackerParams p;
+        p.detector.read_visible_code = read_visible_code;
+        Tracker fusion(p);
+        int first_report = -1;
+        ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 410, 428, 432, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+            ASSERT_TRUE(truth.marker_present);
+            if (f == 428) {
+                EXPECT_LT(truth.visible, 0.2) << "the cut must hide her for this test to mean anything";
+            }
+            if (m.state == TrackState::Lost) return;
+            EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 1.0) << "frame " << f;
+            if (first_report < 0) first_report = f;
+        }));
+        EXPECT_EQ(first_report, read_visible_code ? 430 : 431);
+    }
+}
+
 // A queen walks on under a large worker that stands still: once it covers the marker, the patch
 // around her is mostly the worker and stands still too. She does not stop dead, so the tracker
 // declares her lost rather than report the worker's place.

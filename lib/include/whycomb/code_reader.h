@@ -13,6 +13,7 @@
 #include "whycomb/necklace.h"
 
 #include <cmath>
+#include <cstdint>
 
 namespace whycomb {
 
@@ -34,7 +35,14 @@ public:
     // `dark` and `bright` are the marker's ring and core grey levels (from the segmentation);
     // the bits are judged against them, so an annulus without teeth reads as no code. Without
     // them (NaN) the annulus' own range is used. A code annulus that leaves the image gives id 0.
-    CodeReading read(const ImageView& image, const Ellipse& outer, double dark = NAN, double bright = NAN) const;
+    // `visible_rays` (bits of visible_ray() in appearance.h, as Detection::visible_rays): where
+    // part of the marker is covered, only the annulus in visible directions is read (`dark` and
+    // `bright` are then needed). It is correlated with every ID's pattern at every shift; the
+    // confidence is the best's lead over any other ID or a shift three quarters of a half-cell
+    // or more away, times the contrast found against bright - dark. Where only hidden
+    // half-cells would tell two IDs apart, it is near 0. Purity covers the seen half-cells.
+    CodeReading read(const ImageView& image, const Ellipse& outer, double dark = NAN, double bright = NAN,
+                     std::uint32_t visible_rays = ~0u) const;
 
 private:
     Necklace necklace_;

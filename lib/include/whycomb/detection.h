@@ -46,6 +46,10 @@ struct Detection {
     // centre_offset and code_residual, which the cover would falsify, are NaN.
     std::uint32_t visible_rays = 0xffffffffu;
     bool partly_covered() const { return visible_rays != 0xffffffffu; }
+    // The cover also hid teeth that the whole code's reading needs, so the code was read only in
+    // those directions (read_visible_code): enough to tell a followed marker's ID and angle, not
+    // to tell a new marker from a look-alike (Tracker).
+    bool code_read_where_seen = false;
 };
 
 }  // namespace whycomb

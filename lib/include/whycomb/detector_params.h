@@ -105,6 +105,15 @@ struct DetectorParams {
     double covered_min_rim = 0.5;              // the sticker's edge on the thorax (appearance.h)
     double covered_min_code_confidence = 0.9;  // code_reader.h
     double covered_min_code_purity = 0.8;
+    // When the cover also hides teeth that the whole code's reading needs, the code is read where
+    // the rim is seen (CodeReader::read with visible_rays): the correlation there must beat any
+    // other ID or rotation by covered_min_visible_code_confidence, and the seen half-cells reach
+    // covered_min_code_purity. The print test above then decides (docs/evaluation.md). Such a
+    // reading tells a followed marker's angle, not a marker from a look-alike, so it is tried
+    // only for a candidate within 30 % of the radius of a search hint (SearchHint::radius): the
+    // markers a tracker follows. Without hints it is never tried.
+    bool read_visible_code = true;
+    double covered_min_visible_code_confidence = 0.3;
     // Replace the binary centroid by an edge-weighted sub-pixel centre. Costs O(marker area).
     bool subpixel_refine = true;
     // Fill Detection::appearance, teeth_appearance and rim_step (appearance.h, 0.05 ms per
