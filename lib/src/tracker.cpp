@@ -222,9 +222,14 @@ struct Tracker::Impl {
         s.lost_frames = 0;
         update_velocity(s, had_position, px, py);
         // Each accepted detection re-initialises the convolution kernel (paper Fig. 7); the
-        // convolution baseline keeps its first kernel.
-        if (p.method != Method::Convolution || !s.conv.initialised()) s.conv.init(d.outer, p.detector.family);
-        if (p.method == Method::WhyComb) {
+        // convolution baseline keeps its first kernel. So do the kernels of a marker found
+        // with its code read only where its rim shows: its edge was fitted on part of the rim,
+        // and drawn through that ellipse the edge kernel followed `occluded` seed 4 1.7 px off
+        // for 20 frames; the marker's last whole view is the better template.
+        const bool keep_kernels = d.code_read_where_seen && s.edge.initialised();
+        if ((p.method != Method::Convolution || !s.conv.initialised()) && !keep_kernels)
+            s.conv.init(d.outer, p.detector.family);
+        if (p.method == Method::WhyComb && !keep_kernels) {
             Ellipse at = d.outer;
             at.x = d.x;
             at.y = d.y;
@@ -328,6 +333,10 @@ struct Tracker::Impl {
         double best_d = 1e300;
         for (std::size_t k = 0; k < dets.size(); ++k) {
             if (!id_acceptable(dets[k].id)) continue;
+            // A code read only where the rim shows is for taking a lost marker back: while the
+            // kernels hold her, their centre is the better one (`occluded` seed 4: such a
+            // detection 1.0 px off re-initialised them, and 20 frames followed 1.7 px off).
+            if (dets[k].code_read_where_seen && s.r.state != TrackState::Lost) continue;
             const double d = std::hypot(dets[k].x - px, dets[k].y - py);
             if (d > gate || d >= best_d) continue;
             const bool close = d <= near;
