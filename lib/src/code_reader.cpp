@@ -20,6 +20,82 @@ constexpr int kRadii = 3;
 // threshold shifts move.
 constexpr std::array<double, kRadii> kRadiusFractions = {0.41, 0.47, 0.53};
 
+// The code read where it shows, the annulus' samples `signal` in directions `seen` (n of them):
+// the seen samples are correlated (ZNCC) with each ID's printed pattern at every shift. The
+// runner-up is another ID or a shift three quarters of a half-cell or more away (closer ones
+// are the best's own peak), so the confidence is how much better the best reads than any other
+// way to lay the code over what shows. False when too little shows to read.
+bool match_where_seen(const Necklace& necklace, const std::vector<double>& signal, const std::vector<char>& seen,
+                      double reference, int& id_out, int& shift, double& confidence) {
+    const int bits = necklace.bits();
+    const int halves = 2 * bits;
+    const int n = static_cast<int>(signal.size());
+    // Prefix sums over two turns of the seen samples and their values: a half-cell's sums at
+    // any shift in two lookups.
+    thread_local std::vector<double> value_sum, seen_count;
+    value_sum.assign(static_cast<std::size_t>(2 * n + 1), 0.0);
+    seen_count.assign(static_cast<std::size_t>(2 * n + 1), 0.0);
+    double sx = 0, sxx = 0;
+    for (int i = 0; i < 2 * n; ++i) {
+        const auto k = static_cast<std::size_t>(i % n);
+        const double v = seen[k] ? signal[k] : 0.0;
+        value_sum[static_cast<std::size_t>(i) + 1] = value_sum[static_cast<std::size_t>(i)] + v;
+        seen_count[static_cast<std::size_t>(i) + 1] = seen_count[static_cast<std::size_t>(i)] + (seen[k] ? 1 : 0);
+        if (i < n) { sx += v; sxx += v * v; }
+    }
+    const double n_seen = seen_count[static_cast<std::size_t>(n)];
+    if (n_seen < kSamplesPerHalfCell) return false;
+    const double var_x = sxx - sx * sx / n_seen;
+    if (!(var_x > 0)) return false;
+    thread_local std::vector<double> score_of;
+    score_of.assign(static_cast<std::size_t>(n), 0.0);
+    double best = -1e300, second = -1e300, best_amplitude = 0;
+    for (int id = 1; id <= necklace.count(); ++id) {
+        const std::uint32_t c = necklace.word(id);
+        double id_best = -1e300, id_amplitude = 0;
+        int id_shift = 0;
+        for (int sh = 0; sh < n; ++sh) {
+            // Canonical half-cell j spans samples sh + j K .. sh + (j + 1) K; printed +1
+            // white, -1 black (bit 1: white then black).
+            double se = 0, sxe = 0;
+            for (int j = 0; j < halves; ++j) {
+                const auto from = static_cast<std::size_t>((sh + j * kSamplesPerHalfCell) % n);
+                const auto to = from + kSamplesPerHalfCell;
+                const bool bit = (c >> (bits - 1 - j / 2)) & 1u;
+                const double sign = bit == (j % 2 == 0) ? 1.0 : -1.0;
+                se += sign * (seen_count[to] - seen_count[from]);
+                sxe += sign * (value_sum[to] - value_sum[from]);
+            }
+            const double var_e = n_seen - se * se / n_seen;
+            const double cov = sxe - sx * se / n_seen;
+            const double z = var_e > 0 ? cov / std::sqrt(var_x * var_e) : 0.0;
+            score_of[static_cast<std::size_t>(sh)] = z;
+            if (z > id_best) {
+                id_best = z;
+                id_shift = sh;
+                id_amplitude = var_e > 0 ? cov / var_e : 0.0;  // half of white less black
+            }
+        }
+        // This ID's best away from its own peak, then the ranking against the other IDs.
+        double id_second = -1e300;
+        for (int sh = 0; sh < n; ++sh) {
+            const int dist = std::min((sh - id_shift + n) % n, (id_shift - sh + n) % n);
+            if (4 * dist >= 3 * kSamplesPerHalfCell) id_second = std::max(id_second, score_of[static_cast<std::size_t>(sh)]);
+        }
+        if (id_best > best) {
+            second = std::max(best, id_second);
+            best = id_best; id_out = id; shift = id_shift;
+            best_amplitude = id_amplitude;
+        } else {
+            second = std::max(second, id_best);
+        }
+    }
+    // A correlation does not see contrast: the gap counts in proportion to how much of the
+    // print's contrast the pattern found has (a plain ring's noise correlates too).
+    confidence = std::clamp(2 * best_amplitude / reference, 0.0, 1.0) * (best - second);
+    return true;
+}
+
 template <class Pixel>
 CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, const Ellipse& e,
                       double dark, double bright, double min_confidence, std::uint32_t visible_rays) {
@@ -69,16 +145,8 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
     }
     CodeReading out;
 
-    // Half-cell boundary phase: edge energy at one cycle per half-cell.
-    std::complex<double> z = 0;
-    for (int k = 0; k < n; ++k) {
-        const double g = std::abs(signal[(k + 1) % n] - signal[(k + n - 1) % n]);
-        z += g * std::polar(1.0, 2.0 * M_PI * (k + 0.0) / kSamplesPerHalfCell);
-    }
-    // Boundaries sit at sample positions phase + j*K (fractional).
-    double phase = std::arg(z) / (2.0 * M_PI) * kSamplesPerHalfCell;
-    if (phase < 0) phase += kSamplesPerHalfCell;
-
+    int best_id = 0, best_rot = 0, best_p = 0;
+    double phase = 0, confidence = 0;
     // Mean brightness of the middle half of each half-cell, of its samples in visible
     // directions; it is seen when they are at least half of them.
     std::array<bool, 2 * geometry::kMaxBits> half_seen{};
@@ -99,125 +167,66 @@ CodeReading read_impl(const Necklace& necklace, const ImageViewT<Pixel>& img, co
             half_seen[static_cast<std::size_t>(j)] = 2 * cnt >= total;
         }
     };
-    std::array<double, 2 * geometry::kMaxBits> h{};
-    half_cells(signal, h, kSamplesPerHalfCell / 4);
-    double lo = 1e300, hi = -1e300;
-    for (int j = 0; j < halves; ++j) {
-        lo = std::min(lo, h[static_cast<std::size_t>(j)]);
-        hi = std::max(hi, h[static_cast<std::size_t>(j)]);
-    }
-    const double contrast = reference > 0 ? reference : hi - lo;
-    if (!(contrast > 0) || (!masked && !(hi > lo))) return out;
-
-    // For both cell alignments p, soft bits d_m = first half - second half (positive = bit 1);
-    // correlate with every ID at every rotation.
-    double best = -1e300, second = -1e300;
-    int best_id = 0, best_rot = 0, best_p = 0;
     if (masked) {
-        // Part of the annulus is covered, perhaps all of some half-cells and a bit with them: the
-        // seen samples are correlated (ZNCC) with each ID's printed pattern at every shift. The
-        // runner-up is another ID or a shift at least half a half-cell away, so the confidence
-        // is how much better the best reads than any other way to lay the code over what shows.
-        // Prefix sums over two turns of the seen samples and their values: a half-cell's sums at
-        // any shift in two lookups.
-        thread_local std::vector<double> value_sum, seen_count;
-        value_sum.assign(static_cast<std::size_t>(2 * n + 1), 0.0);
-        seen_count.assign(static_cast<std::size_t>(2 * n + 1), 0.0);
-        double sx = 0, sxx = 0;
-        for (int i = 0; i < 2 * n; ++i) {
-            const auto k = static_cast<std::size_t>(i % n);
-            const double v = seen[k] ? signal[k] : 0.0;
-            value_sum[static_cast<std::size_t>(i) + 1] = value_sum[static_cast<std::size_t>(i)] + v;
-            seen_count[static_cast<std::size_t>(i) + 1] = seen_count[static_cast<std::size_t>(i)] + (seen[k] ? 1 : 0);
-            if (i < n) { sx += v; sxx += v * v; }
+        // Part of the annulus is covered, perhaps all of some half-cells and a bit with them.
+        int shift = 0;
+        if (!(reference > 0) || !match_where_seen(necklace, signal, seen, reference, best_id, shift, confidence))
+            return out;
+        phase = shift;  // canonical cell 0 starts there
+    } else {
+        // Half-cell boundary phase: edge energy at one cycle per half-cell.
+        std::complex<double> z = 0;
+        for (int k = 0; k < n; ++k) {
+            const double g = std::abs(signal[(k + 1) % n] - signal[(k + n - 1) % n]);
+            z += g * std::polar(1.0, 2.0 * M_PI * (k + 0.0) / kSamplesPerHalfCell);
         }
-        const double n_seen = seen_count[static_cast<std::size_t>(n)];
-        if (!(reference > 0) || n_seen < kSamplesPerHalfCell) return out;
-        const double var_x = sxx - sx * sx / n_seen;
-        if (!(var_x > 0)) return out;
-        thread_local std::vector<double> score_of;
-        score_of.assign(static_cast<std::size_t>(n), 0.0);
-        int best_shift = 0;
-        double best_amplitude = 0;
-        for (int id = 1; id <= necklace.count(); ++id) {
-            const std::uint32_t c = necklace.word(id);
-            double id_best = -1e300, id_amplitude = 0;
-            int id_shift = 0;
-            for (int sh = 0; sh < n; ++sh) {
-                // Canonical half-cell j spans samples sh + j K .. sh + (j + 1) K; printed +1
-                // white, -1 black (bit 1: white then black).
-                double se = 0, sxe = 0;
-                for (int j = 0; j < halves; ++j) {
-                    const auto from = static_cast<std::size_t>((sh + j * kSamplesPerHalfCell) % n);
-                    const auto to = from + kSamplesPerHalfCell;
-                    const bool bit = (c >> (bits - 1 - j / 2)) & 1u;
-                    const double sign = bit == (j % 2 == 0) ? 1.0 : -1.0;
-                    se += sign * (seen_count[to] - seen_count[from]);
-                    sxe += sign * (value_sum[to] - value_sum[from]);
+        // Boundaries sit at sample positions phase + j*K (fractional).
+        phase = std::arg(z) / (2.0 * M_PI) * kSamplesPerHalfCell;
+        if (phase < 0) phase += kSamplesPerHalfCell;
+
+        std::array<double, 2 * geometry::kMaxBits> h{};
+        half_cells(signal, h, kSamplesPerHalfCell / 4);
+        double lo = 1e300, hi = -1e300;
+        for (int j = 0; j < halves; ++j) {
+            lo = std::min(lo, h[static_cast<std::size_t>(j)]);
+            hi = std::max(hi, h[static_cast<std::size_t>(j)]);
+        }
+        const double contrast = reference > 0 ? reference : hi - lo;
+        if (!(contrast > 0) || !(hi > lo)) return out;
+
+        // For both cell alignments p, soft bits d_m = first half - second half (positive = bit 1);
+        // correlate with every ID at every rotation.
+        double best = -1e300, second = -1e300;
+        for (int p = 0; p < 2; ++p) {
+            std::array<double, geometry::kMaxBits> d{};
+            for (int m = 0; m < bits; ++m)
+                d[static_cast<std::size_t>(m)] =
+                    (h[static_cast<std::size_t>((2 * m + p) % halves)] -
+                     h[static_cast<std::size_t>((2 * m + 1 + p) % halves)]) / contrast;
+            for (int id = 1; id <= necklace.count(); ++id) {
+                const std::uint32_t c = necklace.word(id);
+                for (int r = 0; r < bits; ++r) {
+                    // Read cell m holds canonical cell (m + r) mod bits.
+                    double score = 0;
+                    for (int m = 0; m < bits; ++m) {
+                        const bool bit = (c >> (bits - 1 - (m + r) % bits)) & 1u;
+                        score += bit ? d[static_cast<std::size_t>(m)] : -d[static_cast<std::size_t>(m)];
+                    }
+                    if (score > best) {
+                        second = best;
+                        best = score; best_id = id; best_rot = r; best_p = p;
+                    } else if (score > second) {
+                        second = score;
+                    }
                 }
-                const double var_e = n_seen - se * se / n_seen;
-                const double cov = sxe - sx * se / n_seen;
-                const double z = var_e > 0 ? cov / std::sqrt(var_x * var_e) : 0.0;
-                score_of[static_cast<std::size_t>(sh)] = z;
-                if (z > id_best) {
-                    id_best = z;
-                    id_shift = sh;
-                    id_amplitude = var_e > 0 ? cov / var_e : 0.0;  // half of white less black
-                }
-            }
-            // This ID's best away from its own peak, then the ranking against the other IDs.
-            double id_second = -1e300;
-            for (int sh = 0; sh < n; ++sh) {
-                const int dist = std::min((sh - id_shift + n) % n, (id_shift - sh + n) % n);
-                if (4 * dist >= 3 * kSamplesPerHalfCell) id_second = std::max(id_second, score_of[static_cast<std::size_t>(sh)]);
-            }
-            if (id_best > best) {
-                second = std::max(best, id_second);
-                best = id_best; best_id = id; best_shift = id_shift;
-                best_amplitude = id_amplitude;
-            } else {
-                second = std::max(second, id_best);
             }
         }
-        // A correlation does not see contrast: the gap counts in proportion to how much of the
-        // print's contrast the pattern found has (a plain ring's noise correlates too).
-        const double gap = best - second;
-        best = std::clamp(2 * best_amplitude / reference, 0.0, 1.0) * gap;
-        second = 0;
-        // Half-cells counted from the shift found: canonical cell 0 starts there.
-        phase = best_shift;
-        best_rot = 0;
-        best_p = 0;
+        // Half the score gap to the runner-up hypothesis (any other ID, rotation or cell
+        // alignment): for a competitor one bit away it is that bit's half-cell contrast, 1 for a
+        // clean code.
+        confidence = 0.5 * (best - second);
     }
-    for (int p = 0; p < 2 && !masked; ++p) {
-        std::array<double, geometry::kMaxBits> d{};
-        for (int m = 0; m < bits; ++m)
-            d[static_cast<std::size_t>(m)] =
-                (h[static_cast<std::size_t>((2 * m + p) % halves)] -
-                 h[static_cast<std::size_t>((2 * m + 1 + p) % halves)]) / contrast;
-        for (int id = 1; id <= necklace.count(); ++id) {
-            const std::uint32_t c = necklace.word(id);
-            for (int r = 0; r < bits; ++r) {
-                // Read cell m holds canonical cell (m + r) mod bits.
-                double score = 0;
-                for (int m = 0; m < bits; ++m) {
-                    const bool bit = (c >> (bits - 1 - (m + r) % bits)) & 1u;
-                    score += bit ? d[static_cast<std::size_t>(m)] : -d[static_cast<std::size_t>(m)];
-                }
-                if (score > best) {
-                    second = best;
-                    best = score; best_id = id; best_rot = r; best_p = p;
-                } else if (score > second) {
-                    second = score;
-                }
-            }
-        }
-    }
-    // Half the score gap to the runner-up hypothesis (any other ID, rotation or cell alignment):
-    // for a competitor one bit away it is that bit's half-cell contrast, 1 for a clean code.
-    // Read where it shows, the gap between the two correlations.
-    const double margin = masked ? best : 0.5 * (best - second);
-    out.confidence = std::max(0.0, std::min(1.0, margin));
+    out.confidence = std::max(0.0, std::min(1.0, confidence));
     // Canonical cell 0 starts where read cell (-r mod bits) starts.
     const int cell0 = (bits - best_rot) % bits;
     const double start_sample = phase + (2 * cell0 + best_p) * kSamplesPerHalfCell;

@@ -334,8 +334,9 @@ struct Tracker::Impl {
         for (std::size_t k = 0; k < dets.size(); ++k) {
             if (!id_acceptable(dets[k].id)) continue;
             // A code read only where the rim shows is for taking a lost marker back: while the
-            // kernels hold her, their centre is the better one (`occluded` seed 4: such a
-            // detection 1.0 px off re-initialised them, and 20 frames followed 1.7 px off).
+            // kernels hold her, their centre is the better one, since its edge is fitted on part
+            // of the rim (`occluded` seed 4, frame 832: such a detection 1.01 px off, where the
+            // kernel that took her back had 0.24 px).
             if (dets[k].code_read_where_seen && s.r.state != TrackState::Lost) continue;
             const double d = std::hypot(dets[k].x - px, dets[k].y - py);
             if (d > gate || d >= best_d) continue;
