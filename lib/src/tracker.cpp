@@ -639,6 +639,20 @@ struct Tracker::Impl {
         ConvMatch m = fusion && s.edge.initialised() ? s.edge.match(img, px, py, half)
                                                      : s.conv.match(img, px, py, half);
         if (m.valid && fusion && m.score < needed) m.valid = false;
+        // A queen held under a worker may have walked off under it: where she shows again, beyond
+        // the window around her held place, look for her as for a lost marker, a little further
+        // each frame, and take only a clearly visible marker that looks like her print
+        // (`occluded` seed 32: 16 px from the place she rested when her marker showed again,
+        // held there for four frames with half of it in view and more).
+        if (fusion && !lost && s.hidden_frames > 0 && p.max_speed > 0 && s.edge.initialised() &&
+            !(m.valid && m.score >= kWeakKernel)) {
+            const double far = std::min(p.max_speed * r * (1 + s.hidden_frames) + 2.0, kFarWindowRadii * r);
+            if (far > half) {
+                const ConvMatch shown = s.edge.match(img, px, py, far);
+                if (shown.valid && shown.score >= kFarScore && print_correlation(s, img, shown) >= kReacquireAppearance)
+                    m = shown;
+            }
+        }
         // A faint edge where a lost marker may be now counts only amid the queen's surroundings.
         if (m.valid && fusion && lost && m.score < p.min_correlation + kReacquireMargin &&
             !(s.body.captured() && s.body.match(img, m.x, m.y, 2).score >= kQueenAround))
@@ -679,18 +693,21 @@ struct Tracker::Impl {
         // one by about as much as it moves: once it has gone half a radius from where the marker
         // vanished, its position is a guess (beyond the 7-px threshold as often as not).
         if (s.hidden_frames == 0) {
-            s.hide_x = px0;
-            s.hide_y = py0;
             s.trail.velocity(s.hide_vx, s.hide_vy);
             s.hide_speed_error = s.trail.velocity_error();
+            // Where she rests, her place is the mean of her last positions: the kernel's last
+            // matches on a marker all but hidden stray by a pixel or two (`occluded` seed 59:
+            // the last one 1.65 px off, the mean 0.21 px), and a held queen is reported there.
+            s.hide_x = px0;
+            s.hide_y = py0;
+            if (trail_rests(s, r) && s.trail.size() > 0) s.trail.mean(s.hide_x, s.hide_y);
             s.body_along = 0;
             s.body_across = 0;
             s.sliding_frames = 0;
             s.dipped_frames = 0;
         }
         const double body_moved = std::hypot(body.x - s.hide_x, body.y - s.hide_y);
-        // Resting unless the trail shows a walk beyond its own jitter (two standard errors).
-        const bool was_resting = s.hide_speed() - kWalkSignificance * s.hide_speed_error <= kRestSpeedRadii * r;
+        const bool was_resting = trail_rests(s, r);
         // A queen that was walking when the marker vanished does not stop dead: surroundings that
         // stand still are a bee on top of her that does not move with her.
         const bool body_keeps_pace =
@@ -784,6 +801,12 @@ struct Tracker::Impl {
         return std::abs(change) <= kDipBrightness * s.body.spread();
     }
     static constexpr double kDipBrightness = 0.2;
+
+    // Whether the trail shows the marker resting: no walk beyond its own jitter (two standard
+    // errors of its velocity).
+    static bool trail_rests(const Slot& s, double r) {
+        return s.hide_speed() - kWalkSignificance * s.hide_speed_error <= kRestSpeedRadii * r;
+    }
 
     // A walking queen whose marker is wholly hidden walks on: carry her along the velocity she had
     // when it vanished (the position buffer's mean), while her body patch keeps moving that way at

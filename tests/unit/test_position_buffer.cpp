@@ -70,3 +70,18 @@ TEST(PositionBuffer, TheVelocityErrorTellsAJitteryTrailFromAWalk) {
     EXPECT_LT(walk.velocity_error(), 0.02);
     EXPECT_GT(std::hypot(vx, vy) - 2 * walk.velocity_error(), rest);
 }
+
+// A resting queen's place: the mean of the positions, also once the buffer has wrapped (the
+// oldest ones are dropped), and nothing when it is empty.
+TEST(PositionBuffer, TheMeanIsThatOfTheLastPositions) {
+    PositionBuffer b;
+    double x, y;
+    b.mean(x, y);
+    EXPECT_EQ(x, 0);
+    EXPECT_EQ(y, 0);
+    for (int k = 0; k < PositionBuffer::kSize + 3; ++k) b.push(k, 2.0 * k);
+    // Held: k = 3 .. kSize + 2, whose mean is (kSize + 5) / 2.
+    b.mean(x, y);
+    EXPECT_NEAR(x, 0.5 * (PositionBuffer::kSize + 5), 1e-12);
+    EXPECT_NEAR(y, PositionBuffer::kSize + 5, 1e-12);
+}

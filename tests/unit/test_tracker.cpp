@@ -659,6 +659,52 @@ TEST(Tracker, AQueenHalfHiddenRightAfterACutIsFoundFromTheCodeThatShows) {
     }
 }
 
+// `occluded` seed 59: the queen rests, and from frame 45 a worker hides all but a few per cent of
+// her marker. The edge kernel's last matches on what shows stray by up to 1.65 px (frame 49), and
+// the hold that follows from frame 50 used to report that last match for 46 frames. She is now
+// held at the mean of her last positions, 0.2 px from her.
+TEST(Tracker, ARestingQueenIsHeldAtTheMeanOfHerLastPositions) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 59;
+    Tracker fusion;
+    int held = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 25, 51, 75, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        EXPECT_LT(truth.visible, 0.01) << "frame " << f << ": her marker must be hidden for this test to mean anything";
+        if (m.state == TrackState::Lost) return;
+        ++held;
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 0.5) << "frame " << f;
+    }));
+    EXPECT_EQ(held, 25);
+}
+
+// `occluded` seed 32: the queen rests under a pile of workers, walks off under it from frame
+// 391 with her marker wholly hidden, and from frame 404 it shows again 15 px from where she
+// rested. The window around her held place does not reach her; she was reported there, 15-17 px
+// off, until the detector found her in frame 410. A held queen is now looked for further away
+// as a lost one is, and taken back where her marker shows clearly.
+TEST(Tracker, AQueenWhoWalkedOffUnderAPileIsTakenBackWhereSheShowsAgain) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 32;
+    Tracker fusion;
+    int near_her = 0;
+    double rest_x = 0, rest_y = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 356, 390, 410, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (f == 390) {
+            rest_x = truth.x;
+            rest_y = truth.y;
+        }
+        if (f < 405) return;
+        if (f == 405) {
+            EXPECT_GT(std::hypot(truth.x - rest_x, truth.y - rest_y), 14.0) << "she must have walked off for this test to mean anything";
+        }
+        ASSERT_NE(m.state, TrackState::Lost) << "frame " << f;
+        const double error = std::hypot(m.x - truth.x, m.y - truth.y);
+        EXPECT_LT(error, 7.0) << "frame " << f;
+        if (error < 2.0) ++near_her;
+    }));
+    EXPECT_EQ(near_her, 6);
+}
+
 // A queen walks on under a large worker that stands still: once it covers the marker, the patch
 // around her is mostly the worker and stands still too. She does not stop dead, so the tracker
 // declares her lost rather than report the worker's place.

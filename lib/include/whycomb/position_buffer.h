@@ -37,6 +37,20 @@ public:
     // covers jitters by pixels, and a slope within two of these errors says nothing of a walk.
     double velocity_error() const { return fit().error; }
 
+    // The mean position (0, 0 when empty). Where a marker rests, the best estimate of its place:
+    // the kernel's last match on a marker all but hidden strays by a pixel or two.
+    void mean(double& x, double& y) const {
+        x = y = 0;
+        for (int k = 0; k < count_; ++k) {
+            x += at_x(k);
+            y += at_y(k);
+        }
+        if (count_ > 0) {
+            x /= count_;
+            y /= count_;
+        }
+    }
+
 private:
     struct Fit {
         double vx = 0, vy = 0, error = 0;
