@@ -646,26 +646,17 @@ struct Tracker::Impl {
         // held there for four frames with half of it in view and more).
         if (fusion && !lost && s.hidden_frames > 0 && p.max_speed > 0 && s.edge.initialised() &&
             !(m.valid && m.score >= kWeakKernel)) {
-            const double far = std::min(p.max_speed * r * (1 + s.hidden_frames) + 2.0, kFarWindowRadii * r);
-            if (far > half) {
-                const ConvMatch shown = s.edge.match(img, px, py, far);
-                if (shown.valid && shown.score >= kFarScore && print_correlation(s, img, shown) >= kReacquireAppearance)
-                    m = shown;
-            }
+            const ConvMatch shown = clear_marker_within(s, img, px, py, r, s.hidden_frames, half);
+            if (shown.valid && print_correlation(s, img, shown) >= kReacquireAppearance) m = shown;
         }
         // A faint edge where a lost marker may be now counts only amid the queen's surroundings.
         if (m.valid && fusion && lost && m.score < p.min_correlation + kReacquireMargin &&
             !(s.body.captured() && s.body.match(img, m.x, m.y, 2).score >= kQueenAround))
             m.valid = false;
-        if (fusion && lost && !m.valid && p.max_speed > 0 && s.edge.initialised()) {
-            // It may have walked on while hidden: look where it could be now, and take only a
-            // clearly visible marker (most of its edge and rim seen).
-            const double far = std::min(p.max_speed * r * (1 + s.lost_frames) + 2.0, kFarWindowRadii * r);
-            if (far > half) {
-                m = s.edge.match(img, px, py, far);
-                if (m.valid && m.score < kFarScore) m.valid = false;
-            }
-        }
+        // It may have walked on while hidden: look where it could be now, and take only a
+        // clearly visible marker (most of its edge and rim seen).
+        if (fusion && lost && !m.valid && p.max_speed > 0 && s.edge.initialised())
+            m = clear_marker_within(s, img, px, py, r, s.lost_frames, half);
         // An edge found by the kernel alone takes a lost marker back only where it looks like
         // this marker's print at all: the comb holds ring-shaped edges that score like a half-hidden
         // marker for as long as one cares to look (it would be followed for hundreds of frames).
@@ -762,7 +753,10 @@ struct Tracker::Impl {
                 // a crawling worker. When they slide on by more than a pixel frame after frame, she
                 // is walking off under the bee: the place she rested is a stale report, so she is
                 // lost (docs/evaluation.md: occluded seeds 1 and 17).
-                s.sliding_frames = resting && body_moved >= kSlideRadii * r ? s.sliding_frames + 1 : 0;
+                // The patch was taken where she was last reported (the held place but in the
+                // hold's first frame, where it is her last position and not the mean).
+                const double body_step = std::hypot(body.x - px0, body.y - py0);
+                s.sliding_frames = resting && body_step >= kSlideRadii * r ? s.sliding_frames + 1 : 0;
                 if (s.sliding_frames >= kSlideFrames) {
                     set_lost(s);
                     return;
@@ -789,6 +783,18 @@ struct Tracker::Impl {
         s.lost_frames = 0;
         update_velocity(s, had_position, px0, py0);
         capture_body(s, img);
+    }
+
+    // The edge kernel's match where a hidden marker may have walked by now, `frames` frames at
+    // its plausible speed from the prediction (up to kFarWindowRadii): valid only for a clearly
+    // visible marker (kFarScore), and only when that window is larger than `half`.
+    ConvMatch clear_marker_within(const Slot& s, const ImageView& img, double px, double py, double r, int frames,
+                                  double half) const {
+        const double far = std::min(p.max_speed * r * (1 + frames) + 2.0, kFarWindowRadii * r);
+        if (!(far > half)) return {};
+        ConvMatch m = s.edge.match(img, px, py, far);
+        if (m.valid && m.score < kFarScore) m.valid = false;
+        return m;
     }
 
     // Whether the body patch, matched at `body`, is as bright as when it was taken in the last
