@@ -642,8 +642,8 @@ struct Tracker::Impl {
         // A queen held under a worker may have walked off under it: where she shows again, beyond
         // the window around her held place, look for her as for a lost marker, a little further
         // each frame, and take only a clearly visible marker that looks like her print
-        // (`occluded` seed 32: 16 px from the place she rested when her marker showed again,
-        // held there for four frames with half of it in view and more).
+        // (`occluded` seed 32: her marker showed again 15 px from where she rested, and she was
+        // reported there, 15-17 px off, for six frames with 9-95 % of it in view).
         if (fusion && !lost && s.hidden_frames > 0 && p.max_speed > 0 && s.edge.initialised() &&
             !(m.valid && m.score >= kWeakKernel)) {
             const ConvMatch shown = clear_marker_within(s, img, px, py, r, s.hidden_frames, half);
@@ -753,8 +753,8 @@ struct Tracker::Impl {
                 // a crawling worker. When they slide on by more than a pixel frame after frame, she
                 // is walking off under the bee: the place she rested is a stale report, so she is
                 // lost (docs/evaluation.md: occluded seeds 1 and 17).
-                // The patch was taken where she was last reported (the held place but in the
-                // hold's first frame, where it is her last position and not the mean).
+                // The patch was taken where she was last reported: the held place, except in a
+                // hold's first frame, where it is her last position and not the mean.
                 const double body_step = std::hypot(body.x - px0, body.y - py0);
                 s.sliding_frames = resting && body_step >= kSlideRadii * r ? s.sliding_frames + 1 : 0;
                 if (s.sliding_frames >= kSlideFrames) {
