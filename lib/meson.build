@@ -13,6 +13,7 @@ whycomb_sources = files(
   'src/marker_profile.cpp',
   'src/appearance.cpp',
   'src/body_tracker.cpp',
+  'src/court_flow.cpp',
   'src/marker_renderer.cpp',
   'src/conv_tracker.cpp',
   'src/edge_tracker.cpp',

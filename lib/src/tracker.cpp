@@ -4,12 +4,14 @@
 #include "whycomb/body_tracker.h"
 #include "whycomb/comb_lattice.h"
 #include "whycomb/conv_tracker.h"
+#include "whycomb/court_flow.h"
 #include "whycomb/edge_tracker.h"
 #include "whycomb/position_buffer.h"
 #include "whycomb/print_span.h"
 #include "whycomb/necklace.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -68,6 +70,8 @@ std::string validate(const TrackerParams& p) {
 
 namespace {
 
+constexpr int kCourtWindow = 4;  // frames over which the court must walk (court_flow.h)
+
 // One followed marker: the paper's position buffer plus the convolution kernel.
 struct Slot {
     bool active = false;      // has ever been initialised by a detection (and not dropped)
@@ -94,6 +98,12 @@ struct Slot {
     double hide_speed_error = 0;      // its standard error (PositionBuffer::velocity_error())
     double body_along = 0;          // how far the body patch has moved that way since, px
     double body_across = 0;         // and across it (she turned under the cover), px
+    CourtFlow court;                // her body and court around a held place (court_flow.h)
+    std::array<double, 2 * (kCourtWindow + 1)> court_path{};  // their summed steps, last frames
+    int court_frames = 0;           // frames measured in this hold
+    bool court_walks = false;       // they walked in the last kCourtWindow frames
+    double court_walked = 0;        // how far, px
+    int court_seen = 0;             // consecutive frames they were measured in
     PositionBuffer trail;  // the last reported positions (the paper's position buffer)
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
 };
@@ -696,6 +706,11 @@ struct Tracker::Impl {
             s.body_across = 0;
             s.sliding_frames = 0;
             s.dipped_frames = 0;
+            s.court.clear();
+            s.court_frames = 0;
+            s.court_walks = false;
+            s.court_walked = 0;
+            s.court_seen = 0;
         }
         const double body_moved = std::hypot(body.x - s.hide_x, body.y - s.hide_y);
         const bool was_resting = trail_rests(s, r);
@@ -757,7 +772,11 @@ struct Tracker::Impl {
                 // hold's first frame, where it is her last position and not the mean.
                 const double body_step = std::hypot(body.x - px0, body.y - py0);
                 s.sliding_frames = resting && body_step >= kSlideRadii * r ? s.sliding_frames + 1 : 0;
-                if (s.sliding_frames >= kSlideFrames) {
+                if (resting) follow_court(s, img, r);
+                // Unless her court, seen around her all along, stands still: then the bee over her
+                // drags her surroundings and she rests on (4000x3000 `occluded` seed 19: lost for
+                // 37 frames while she rested with a little of her marker showing).
+                if (s.sliding_frames >= kSlideFrames && !court_rests(s, r)) {
                     set_lost(s);
                     return;
                 }
@@ -765,6 +784,9 @@ struct Tracker::Impl {
                 s.r.state = TrackState::Tracked;
                 s.r.x = resting ? s.hide_x : body.x;
                 s.r.y = resting ? s.hide_y : body.y;
+                // Her court is followed from frame to frame only while she is held at rest.
+                if (resting) s.court.capture(img, s.r.x, s.r.y, r);
+                else s.court.clear();
                 s.r.confidence = 0.5 * body.score * (1.0 - double(s.hidden_frames) / kMaxHiddenFrames);
                 update_velocity(s, true, px0, py0);
                 capture_body(s, img);
@@ -784,6 +806,50 @@ struct Tracker::Impl {
         update_velocity(s, had_position, px0, py0);
         capture_body(s, img);
     }
+
+    // A resting queen held under the bees that hide her may walk off under them: the pile stays
+    // and so does her patch, but her body and her court move with her (court_flow.h). Once they
+    // have moved kCourtWalkRadii in the last kCourtWindow frames, the held place moves with
+    // them, by that much and then frame by frame while they walk on (`occluded` seed 32: she
+    // walked 16 px under a pile that never slid, reported 7-15 px off in seven frames). A slower
+    // drift is the court's jitter and the bees crawling past, a few pixels over a long rest.
+    void follow_court(Slot& s, const ImageView& img, double r) {
+        if (!s.court.captured()) return;
+        const CourtStep step = s.court.measure(img);
+        // A queen walks up to about a third of a marker radius a frame; a larger step is most
+        // often a worker crawling through the ring, a few blocks moving as one (6 px on
+        // `occluded` seed 59, while she rested). Allowing half a radius let such steps move
+        // resting queens (2592x1944 seed 20: three reports beyond 7 px).
+        const bool plausible = step.valid && std::hypot(step.dx, step.dy) <= kCourtMaxStepRadii * r;
+        const double sx = plausible ? step.dx : 0, sy = plausible ? step.dy : 0;
+        // court_path holds the summed steps of the last kCourtWindow + 1 frames, as a ring.
+        const int slots = kCourtWindow + 1, n = s.court_frames;
+        const auto path = [&](int frame, int axis) { return frame < 0 ? 0.0 : s.court_path[2 * (frame % slots) + axis]; };
+        const double cx = path(n - 1, 0) + sx, cy = path(n - 1, 1) + sy;
+        s.court_path[2 * (n % slots)] = cx;
+        s.court_path[2 * (n % slots) + 1] = cy;
+        s.court_frames = n + 1;
+        const double bx = path(n - kCourtWindow, 0), by = path(n - kCourtWindow, 1);
+        // Once walking, she walks on while they keep half that pace (they jitter about it).
+        const double walked = std::hypot(cx - bx, cy - by);
+        const bool walks = walked >= (s.court_walks ? 0.5 : 1.0) * kCourtWalkRadii * r;
+        if (walks) {
+            // The whole window's walk when she sets off, then each frame's step.
+            s.hide_x += s.court_walks ? sx : cx - bx;
+            s.hide_y += s.court_walks ? sy : cy - by;
+        }
+        s.court_walks = walks;
+        s.court_walked = walked;
+        s.court_seen = step.valid ? s.court_seen + 1 : 0;
+    }
+    static constexpr double kCourtWalkRadii = 0.4;
+
+    // Whether her court was seen in each of the last kCourtWindow frames and stood still (less
+    // than half the walk that moves a hold).
+    bool court_rests(const Slot& s, double r) const {
+        return s.court_seen >= kCourtWindow && s.court_walked < 0.5 * kCourtWalkRadii * r;
+    }
+    static constexpr double kCourtMaxStepRadii = 0.3;
 
     // The edge kernel's match where a hidden marker may have walked by now, `frames` frames at
     // its plausible speed from the prediction (up to kFarWindowRadii): valid only for a clearly

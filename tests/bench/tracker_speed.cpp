@@ -2,13 +2,15 @@
 // the convolution kernels (ours, and OpenCV's FFT-backed matchTemplate on the same window for
 // comparison), the detector's local search from the last position, and full-frame searches (with
 // the marker, and without it at the tracker's six thresholds, with and without ring splitting),
-// and the whole tracker on a frame without the marker.
+// the queen-body patch and her court's blocks (held frames), and the whole tracker on a frame
+// without the marker.
 // Usage: tracker_speed [width height]   (prints a markdown table; docs/evaluation.md)
 #include "whycomb/appearance.h"
 #include "whycomb/body_tracker.h"
 #include "whycomb/circle_detector.h"
 #include "whycomb/comb_lattice.h"
 #include "whycomb/conv_tracker.h"
+#include "whycomb/court_flow.h"
 #include "whycomb/edge_tracker.h"
 #include "whycomb/marker_renderer.h"
 #include "whycomb/necklace.h"
@@ -96,6 +98,14 @@ int main(int argc, char** argv) {
     const int shift = static_cast<int>(std::ceil(0.5 * d.outer.a + 2));
     std::printf("| queen-body patch, weighted ZNCC, %d px shifts (ours, the fusion's) | %.3f | |\n", shift,
                 time_ms([&] { body.match(view, d.x + 1, d.y - 1, shift); }, 200));
+    // Her court while she is held: the ring of blocks taken and found again, once a held frame.
+    CourtFlow court;
+    court.capture(view, d.x, d.y, d.outer.a);
+    std::printf("| queen's court, blocks of the ring found again and the rigid step (ours, held frames) | %.3f | |\n",
+                time_ms([&] {
+                    court.measure(view);
+                    court.capture(view, d.x, d.y, d.outer.a);
+                }, 50));
     std::printf("| appearance and rim of one detection (ours, acquisition test) | %.4f | |\n",
                 time_ms([&] { appearance_match(view, at, d.angle, MarkerFamily::WhyCode, 2, 1); }, 2000));
     std::printf("| comb-cell lattice of one detection (ours, acquisition test) | %.3f | |\n",

@@ -705,6 +705,34 @@ TEST(Tracker, AQueenWhoWalkedOffUnderAPileIsTakenBackWhereSheShowsAgain) {
     EXPECT_EQ(near_her, 6);
 }
 
+// `occluded` seed 32 again, before her marker shows: from frame 391 she walks off under the pile
+// that hides her, 16 px by frame 403, and her patch (the pile) never slides. Held where she
+// rested, she was reported 7-15 px off in frames 397-403. Her body and court walk with her, and
+// the held place now moves with them.
+TEST(Tracker, AQueenWhoWalksOffUnderAPileIsFollowedByHerCourt) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 32;
+    Tracker fusion;
+    int reports = 0;
+    double rest_x = 0, rest_y = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 356, 390, 403, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (f == 390) {
+            rest_x = truth.x;
+            rest_y = truth.y;
+        }
+        if (f == 403) {
+            EXPECT_GT(std::hypot(truth.x - rest_x, truth.y - rest_y), 14.0) << "she must have walked off for this test to mean anything";
+        }
+        if (f >= 392) {
+            EXPECT_LT(truth.visible, 0.01) << "frame " << f << ": her marker must be hidden for this test to mean anything";
+        }
+        if (m.state == TrackState::Lost) return;
+        ++reports;
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f;
+    }));
+    EXPECT_EQ(reports, 14) << "she must be held while she walks off for this test to mean anything";
+}
+
 // A queen walks on under a large worker that stands still: once it covers the marker, the patch
 // around her is mostly the worker and stands still too. She does not stop dead, so the tracker
 // declares her lost rather than report the worker's place.
