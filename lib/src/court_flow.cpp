@@ -64,18 +64,35 @@ void CourtFlow::capture_impl(const ImageViewT<Pixel>& img, double x, double y, d
         }
 }
 
+namespace {
+
+int block_half(double radius) { return std::max(2, static_cast<int>(radius / 2)); }
+// A walking queen steps 1-3 px a frame at 11-px markers; the search scales with the marker.
+int block_search(double radius) { return std::max(3, static_cast<int>(std::lround(0.55 * radius))); }
+// Blocks in the square around the ring, spaced a radius apart (at least 2 px).
+std::size_t most_blocks(double radius) {
+    const int n = static_cast<int>(kReachRadii * radius / std::max(2.0, radius));
+    return static_cast<std::size_t>(2 * n + 1) * (2 * n + 1);
+}
+
+}  // namespace
+
+void CourtFlow::reserve(double radius) {
+    if (!(radius > 0)) return;
+    const std::size_t side = 2 * block_half(radius) + 1, span = 2 * block_search(radius) + 1;
+    detail::make_room(blocks_, most_blocks(radius));
+    detail::make_room(values_, most_blocks(radius) * side * side);
+    detail::make_room(moved_, most_blocks(radius));
+    detail::make_room(scores_, span * span);
+}
+
 void CourtFlow::capture(const ImageView& image, double x, double y, double radius) {
     blocks_.clear();
     values_.clear();
     if (image.empty() || !(radius > 0)) return;
-    half_ = std::max(2, static_cast<int>(radius / 2));
-    // A walking queen steps 1-3 px a frame at 11-px markers; the search scales with the marker.
-    search_ = std::max(3, static_cast<int>(std::lround(0.55 * radius)));
-    const int side = 2 * half_ + 1;
-    const double step = std::max(2.0, radius);
-    const int n = static_cast<int>(kReachRadii * radius / step);
-    detail::make_room(blocks_, static_cast<std::size_t>(2 * n + 1) * (2 * n + 1));
-    detail::make_room(values_, blocks_.capacity() * side * side);
+    half_ = block_half(radius);
+    search_ = block_search(radius);
+    reserve(radius);
     const double min_spread = kMinSpread * image.max_value();
     if (image.format == PixelFormat::Gray8) capture_impl(image.as8(), x, y, radius, min_spread);
     else capture_impl(image.as16(), x, y, radius, min_spread);

@@ -245,6 +245,7 @@ struct Tracker::Impl {
             at.y = d.y;
             s.edge.init(at, img);
             s.edge.reserve(std::max(kFarWindowRadii, p.search_window) * std::max(at.a, 2.0));
+            s.court.reserve(kCourtReserveScale * std::max(at.a, 2.0));
         }
         s.hidden_frames = 0;
         s.cut = false;
@@ -850,6 +851,7 @@ struct Tracker::Impl {
         return s.court_seen >= kCourtWindow && s.court_walked < 0.5 * kCourtWalkRadii * r;
     }
     static constexpr double kCourtMaxStepRadii = 0.3;
+    static constexpr double kCourtReserveScale = 1.25;  // room for a marker that grows a little
 
     // The edge kernel's match where a hidden marker may have walked by now, `frames` frames at
     // its plausible speed from the prediction (up to kFarWindowRadii): valid only for a clearly

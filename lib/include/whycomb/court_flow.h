@@ -29,6 +29,10 @@ struct CourtStep {
 
 class CourtFlow {
 public:
+    // Room for the blocks of a marker of up to `radius` px, so that following it allocates
+    // nothing (the tracker reserves when a track starts, not in the first held frame).
+    void reserve(double radius);
+
     // Takes the blocks around (x, y) for a marker of radius `radius` px.
     void capture(const ImageView& image, double x, double y, double radius);
     bool captured() const { return !blocks_.empty(); }
