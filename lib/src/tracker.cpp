@@ -775,8 +775,8 @@ struct Tracker::Impl {
                 s.sliding_frames = resting && body_step >= kSlideRadii * r ? s.sliding_frames + 1 : 0;
                 if (resting) follow_court(s, img, r);
                 // Unless her court, seen around her all along, stands still: then the bee over her
-                // drags her surroundings and she rests on (4000x3000 `occluded` seed 19: lost for
-                // 37 frames while she rested with a little of her marker showing).
+                // drags her surroundings and she rests on (`occluded` seed 62 with motion blur:
+                // given up for 11 frames while she rested with 9-46 % of her marker showing).
                 if (s.sliding_frames >= kSlideFrames && !court_rests(s, r)) {
                     set_lost(s);
                     return;
