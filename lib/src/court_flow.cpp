@@ -19,13 +19,24 @@ constexpr double kMaxTurn = 0.05;         // rad per frame; a queen turns slower
 constexpr double kMinSpread = 5.0 / 255;  // grey-level spread a block needs, of full scale
 constexpr int kMaxHypotheses = 400;
 
+int block_half(double radius) { return std::max(2, static_cast<int>(radius / 2)); }
+// A walking queen steps 1-3 px a frame at 11-px markers; the search scales with the marker.
+int block_search(double radius) { return std::max(3, static_cast<int>(std::lround(0.55 * radius))); }
+// The blocks are spaced a radius apart (at least 2 px), `grid_reach` spacings each way.
+double grid_step(double radius) { return std::max(2.0, radius); }
+int grid_reach(double radius) { return static_cast<int>(kReachRadii * radius / grid_step(radius)); }
+std::size_t most_blocks(double radius) {
+    const std::size_t n = 2 * grid_reach(radius) + 1;
+    return n * n;
+}
+
 }  // namespace
 
 template <class Pixel>
 void CourtFlow::capture_impl(const ImageViewT<Pixel>& img, double x, double y, double radius, double min_spread) {
     const int side = 2 * half_ + 1;
-    const double step = std::max(2.0, radius);
-    const int n = static_cast<int>(kReachRadii * radius / step);
+    const double step = grid_step(radius);
+    const int n = grid_reach(radius);
     for (int j = -n; j <= n; ++j)
         for (int i = -n; i <= n; ++i) {
             const double ox = i * step, oy = j * step, d = std::hypot(ox, oy);
@@ -64,19 +75,6 @@ void CourtFlow::capture_impl(const ImageViewT<Pixel>& img, double x, double y, d
         }
 }
 
-namespace {
-
-int block_half(double radius) { return std::max(2, static_cast<int>(radius / 2)); }
-// A walking queen steps 1-3 px a frame at 11-px markers; the search scales with the marker.
-int block_search(double radius) { return std::max(3, static_cast<int>(std::lround(0.55 * radius))); }
-// Blocks in the square around the ring, spaced a radius apart (at least 2 px).
-std::size_t most_blocks(double radius) {
-    const int n = static_cast<int>(kReachRadii * radius / std::max(2.0, radius));
-    return static_cast<std::size_t>(2 * n + 1) * (2 * n + 1);
-}
-
-}  // namespace
-
 void CourtFlow::reserve(double radius) {
     if (!(radius > 0)) return;
     const std::size_t side = 2 * block_half(radius) + 1, span = 2 * block_search(radius) + 1;
@@ -93,6 +91,8 @@ void CourtFlow::capture(const ImageView& image, double x, double y, double radiu
     half_ = block_half(radius);
     search_ = block_search(radius);
     reserve(radius);
+    const std::size_t span = 2 * search_ + 1;
+    scores_.resize(span * span);
     const double min_spread = kMinSpread * image.max_value();
     if (image.format == PixelFormat::Gray8) capture_impl(image.as8(), x, y, radius, min_spread);
     else capture_impl(image.as16(), x, y, radius, min_spread);
@@ -102,8 +102,6 @@ template <class Pixel>
 bool CourtFlow::match_block(const ImageViewT<Pixel>& img, const Block& b, double& dx, double& dy) {
     const int side = 2 * half_ + 1, span = 2 * search_ + 1;
     const float* t = values_.data() + b.values;
-    detail::make_room(scores_, static_cast<std::size_t>(span) * span);
-    scores_.resize(static_cast<std::size_t>(span) * span);
     const double count = side * side;
     int best = -1;
     float top = -2;

@@ -72,6 +72,28 @@ namespace {
 
 constexpr int kCourtWindow = 4;  // frames over which the court must walk (court_flow.h)
 
+// What a hold has seen of her court: its steps summed frame by frame, as a ring of the last
+// kCourtWindow + 1 sums, and whether they walked over the window.
+struct CourtPath {
+    std::array<double, 2 * (kCourtWindow + 1)> sums{};
+    int frames = 0;       // frames measured in this hold
+    bool walks = false;   // they walked in the last kCourtWindow frames
+    double walked = 0;    // how far, px
+    int seen = 0;         // consecutive frames they were measured in
+    // The sum `back` frames before the newest (0 before the hold's first frame), one axis.
+    double sum(int back, int axis) const {
+        const int f = frames - 1 - back;
+        return f < 0 ? 0.0 : sums[static_cast<std::size_t>(2 * (f % (kCourtWindow + 1)) + axis)];
+    }
+    void add(double dx, double dy) {
+        const double x = sum(0, 0) + dx, y = sum(0, 1) + dy;
+        const int slot = 2 * (frames % (kCourtWindow + 1));
+        sums[static_cast<std::size_t>(slot)] = x;
+        sums[static_cast<std::size_t>(slot + 1)] = y;
+        ++frames;
+    }
+};
+
 // One followed marker: the paper's position buffer plus the convolution kernel.
 struct Slot {
     bool active = false;      // has ever been initialised by a detection (and not dropped)
@@ -99,11 +121,7 @@ struct Slot {
     double body_along = 0;          // how far the body patch has moved that way since, px
     double body_across = 0;         // and across it (she turned under the cover), px
     CourtFlow court;                // her body and court around a held place (court_flow.h)
-    std::array<double, 2 * (kCourtWindow + 1)> court_path{};  // their summed steps, last frames
-    int court_frames = 0;           // frames measured in this hold
-    bool court_walks = false;       // they walked in the last kCourtWindow frames
-    double court_walked = 0;        // how far, px
-    int court_seen = 0;             // consecutive frames they were measured in
+    CourtPath court_path;           // and how they moved in this hold
     PositionBuffer trail;  // the last reported positions (the paper's position buffer)
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
 };
@@ -708,10 +726,7 @@ struct Tracker::Impl {
             s.sliding_frames = 0;
             s.dipped_frames = 0;
             s.court.clear();
-            s.court_frames = 0;
-            s.court_walks = false;
-            s.court_walked = 0;
-            s.court_seen = 0;
+            s.court_path = {};
         }
         const double body_moved = std::hypot(body.x - s.hide_x, body.y - s.hide_y);
         const bool was_resting = trail_rests(s, r);
@@ -823,32 +838,27 @@ struct Tracker::Impl {
         // resting queens (2592x1944 seed 20: three reports beyond 7 px).
         const bool plausible = step.valid && std::hypot(step.dx, step.dy) <= kCourtMaxStepRadii * r;
         const double sx = plausible ? step.dx : 0, sy = plausible ? step.dy : 0;
-        // court_path holds the summed steps of the last kCourtWindow + 1 frames, as a ring.
-        const int slots = kCourtWindow + 1, n = s.court_frames;
-        const auto path = [&](int frame, int axis) { return frame < 0 ? 0.0 : s.court_path[2 * (frame % slots) + axis]; };
-        const double cx = path(n - 1, 0) + sx, cy = path(n - 1, 1) + sy;
-        s.court_path[2 * (n % slots)] = cx;
-        s.court_path[2 * (n % slots) + 1] = cy;
-        s.court_frames = n + 1;
-        const double bx = path(n - kCourtWindow, 0), by = path(n - kCourtWindow, 1);
+        CourtPath& c = s.court_path;
+        c.add(sx, sy);
+        const double wx = c.sum(0, 0) - c.sum(kCourtWindow, 0), wy = c.sum(0, 1) - c.sum(kCourtWindow, 1);
         // Once walking, she walks on while they keep half that pace (they jitter about it).
-        const double walked = std::hypot(cx - bx, cy - by);
-        const bool walks = walked >= (s.court_walks ? 0.5 : 1.0) * kCourtWalkRadii * r;
+        const double walked = std::hypot(wx, wy);
+        const bool walks = walked >= (c.walks ? 0.5 : 1.0) * kCourtWalkRadii * r;
         if (walks) {
             // The whole window's walk when she sets off, then each frame's step.
-            s.hide_x += s.court_walks ? sx : cx - bx;
-            s.hide_y += s.court_walks ? sy : cy - by;
+            s.hide_x += c.walks ? sx : wx;
+            s.hide_y += c.walks ? sy : wy;
         }
-        s.court_walks = walks;
-        s.court_walked = walked;
-        s.court_seen = step.valid ? s.court_seen + 1 : 0;
+        c.walks = walks;
+        c.walked = walked;
+        c.seen = step.valid ? c.seen + 1 : 0;
     }
     static constexpr double kCourtWalkRadii = 0.4;
 
     // Whether her court was seen in each of the last kCourtWindow frames and stood still (less
     // than half the walk that moves a hold).
     bool court_rests(const Slot& s, double r) const {
-        return s.court_seen >= kCourtWindow && s.court_walked < 0.5 * kCourtWalkRadii * r;
+        return s.court_path.seen >= kCourtWindow && s.court_path.walked < 0.5 * kCourtWalkRadii * r;
     }
     static constexpr double kCourtMaxStepRadii = 0.3;
     static constexpr double kCourtReserveScale = 1.25;  // room for a marker that grows a little

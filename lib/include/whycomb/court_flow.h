@@ -64,7 +64,7 @@ private:
     std::vector<Block> blocks_;
     std::vector<float> values_;
     std::vector<Motion> moved_;  // scratch of measure()
-    std::vector<float> scores_;  // scratch of match_block(), one correlation per shift
+    std::vector<float> scores_;  // scratch of match_block(), one correlation per shift (sized by capture())
 };
 
 }  // namespace whycomb
