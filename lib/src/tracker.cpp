@@ -248,7 +248,8 @@ struct Tracker::Impl {
         if (jump) s.best_print = d.appearance;
         else if (d.appearance > s.best_print || std::isnan(s.best_print)) s.best_print = d.appearance;
         s.lost_frames = 0;
-        update_velocity(s, had_position, px, py);
+        const bool walked_off = leave_hold(s, px, py);
+        update_velocity(s, had_position && !walked_off, px, py);
         // Each accepted detection re-initialises the convolution kernel (paper Fig. 7); the
         // convolution baseline keeps its first kernel. So do the kernels of a marker found
         // with its code read only where its rim shows: its edge was fitted on part of the rim,
@@ -265,9 +266,23 @@ struct Tracker::Impl {
             s.edge.reserve(std::max(kFarWindowRadii, p.search_window) * std::max(at.a, 2.0));
             s.court.reserve(kCourtReserveScale * std::max(at.a, 2.0));
         }
-        s.hidden_frames = 0;
         s.cut = false;
         capture_body(s, img);
+    }
+
+    // A hold ends with the marker in sight at s.r. Where she shows away from the held place
+    // (px, py) she walked off under the cover, and the held reports in the trail are where she
+    // was not: left there, their mean would pull her back to it once she hid again (`occluded`
+    // seed 68: taken back 26 px from her hold, then reported 26 px back there for two frames
+    // with 62-78 % of her marker in view). True when the trail was cleared so.
+    bool leave_hold(Slot& s, double px, double py) const {
+        const bool held = s.hidden_frames > 0;
+        s.hidden_frames = 0;
+        if (!held) return false;
+        const double r = std::max(s.r.a, 2.0);
+        if (std::hypot(s.r.x - px, s.r.y - py) <= kRestRadii * r) return false;
+        s.trail.clear();
+        return true;
     }
 
     void update_velocity(Slot& s, bool had_position, double px, double py) {
@@ -812,14 +827,14 @@ struct Tracker::Impl {
             set_lost(s);
             return;
         }
-        s.hidden_frames = 0;
         const bool had_position = s.r.state != TrackState::Lost;
         s.r.state = TrackState::Tracked;
         s.r.x = m.x;
         s.r.y = m.y;
         s.r.confidence = std::clamp(m.score, 0.0, 1.0);
         s.lost_frames = 0;
-        update_velocity(s, had_position, px0, py0);
+        const bool walked_off = leave_hold(s, px0, py0);
+        update_velocity(s, had_position && !walked_off, px0, py0);
         capture_body(s, img);
     }
 

@@ -705,6 +705,32 @@ TEST(Tracker, AQueenWhoWalkedOffUnderAPileIsTakenBackWhereSheShowsAgain) {
     EXPECT_EQ(near_her, 6);
 }
 
+// `occluded` seed 68: the queen rests under a pile from frame 71 and walks off under it from
+// frame 86; in frame 102 her marker shows again 28 px from where she was held, and the kernel
+// takes her back there. With 62-78 % of it in view in frames 103-104 the edge does not hold, a
+// new hold starts, and it used to start at the mean of her last positions: the held place seven
+// times and her new one once, 26 px back toward the old hold. Where a hold ends away from the
+// held place, those reports are forgotten.
+TEST(Tracker, AQueenTakenBackAfterWalkingOffIsNotPulledBackToWhereSheWasHeld) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 68;
+    Tracker fusion;
+    double held_x = 0, held_y = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 44, 80, 105, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (f == 80) {
+            ASSERT_NE(m.state, TrackState::Lost) << "she must be held for this test to mean anything";
+            held_x = m.x;
+            held_y = m.y;
+        }
+        if (f < 102) return;
+        if (f == 102) {
+            EXPECT_GT(std::hypot(truth.x - held_x, truth.y - held_y), 20.0) << "she must have walked off for this test to mean anything";
+        }
+        ASSERT_NE(m.state, TrackState::Lost) << "frame " << f;
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 2.0) << "frame " << f;
+    }));
+}
+
 // `occluded` seed 32 again, before her marker shows: from frame 391 she walks off under the pile
 // that hides her, 16 px by frame 403, and her patch (the pile) never slides. Held where she
 // rested, she was reported 7-15 px off in frames 397-403. Her body and court walk with her, and
