@@ -115,6 +115,7 @@ struct Slot {
     int sliding_frames = 0;   // consecutive held frames whose surroundings slid on (kSlideRadii)
     int dipped_frames = 0;    // consecutive held frames whose surroundings matched under kBodyScore
     double hide_x = 0, hide_y = 0;  // where the marker was when the body alone took over
+    bool held_still = false;        // the last report was that place, she resting there
     double hide_vx = 0, hide_vy = 0;  // and its velocity then, px per frame (trail.velocity())
     double hide_speed() const { return std::hypot(hide_vx, hide_vy); }
     double hide_speed_error = 0;      // its standard error (PositionBuffer::velocity_error())
@@ -270,14 +271,17 @@ struct Tracker::Impl {
         capture_body(s, img);
     }
 
-    // A hold ends with the marker in sight at s.r. Where she shows away from the held place
-    // (px, py) she walked off under the cover, and the held reports in the trail are where she
-    // was not: left there, their mean would pull her back to it once she hid again (`occluded`
-    // seed 68: taken back 26 px from her hold, then reported 26 px back there for two frames
-    // with 62-78 % of her marker in view). True when the trail was cleared so.
+    // A hold ends with the marker in sight at s.r. Where she was held at rest and shows away
+    // from the held place (px, py), she walked off under the cover, and the held reports in the
+    // trail are where she was not: left there, their mean would pull her back to it once she
+    // hid again (`occluded` seed 68: taken back 26 px from her hold, then reported 26 px back
+    // there for two frames with 62-78 % of her marker in view). A walking queen's reports
+    // (followed by her body or carried on) are kept: they give her heading. True when the trail
+    // was cleared so.
     bool leave_hold(Slot& s, double px, double py) const {
-        const bool held = s.hidden_frames > 0;
+        const bool held = s.hidden_frames > 0 && s.held_still;
         s.hidden_frames = 0;
+        s.held_still = false;
         if (!held) return false;
         const double r = std::max(s.r.a, 2.0);
         if (std::hypot(s.r.x - px, s.r.y - py) <= kRestRadii * r) return false;
@@ -815,6 +819,7 @@ struct Tracker::Impl {
                 s.r.state = TrackState::Tracked;
                 s.r.x = resting ? s.hide_x : body.x;
                 s.r.y = resting ? s.hide_y : body.y;
+                s.held_still = resting;
                 // Her court is followed from frame to frame only while she is held at rest.
                 if (resting) s.court.capture(img, s.r.x, s.r.y, r);
                 else s.court.clear();
@@ -927,6 +932,7 @@ struct Tracker::Impl {
         // patch instead went wrong as often: a worker crawling across her pulls it sideways.
         if (std::abs(s.body_across) > kPaceSlackPx + kCoastTurn * s.body_along) return false;
         ++s.hidden_frames;
+        s.held_still = false;
         s.r.state = TrackState::Tracked;
         s.r.x = s.hide_x + s.hide_vx * n;
         s.r.y = s.hide_y + s.hide_vy * n;
