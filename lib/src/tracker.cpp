@@ -70,28 +70,39 @@ std::string validate(const TrackerParams& p) {
 
 namespace {
 
-constexpr int kCourtWindow = 4;  // frames over which the court must walk (court_flow.h)
+constexpr int kCourtWindow = 4;        // frames over which the court must walk (court_flow.h)
+constexpr int kCourtDriftWindow = 12;  // frames over which it must not drift off (drifts())
 
-// What a hold has seen of her court: its steps summed frame by frame, as a ring of the last
-// kCourtWindow + 1 sums, and whether they walked over the window.
+// What a hold has seen of her court: its steps and the held place's moves, each summed frame
+// by frame, as a ring of the last kCourtDriftWindow + 1 sums, and whether they walked.
 struct CourtPath {
-    std::array<double, 2 * (kCourtWindow + 1)> sums{};
+    static constexpr int kRing = kCourtDriftWindow + 1;
+    enum Axis { CourtX, CourtY, HeldX, HeldY, kAxes };
+    std::array<double, kAxes * kRing> sums{};
     int frames = 0;       // frames measured in this hold
     bool walks = false;   // they walked in the last kCourtWindow frames
     double walked = 0;    // how far, px
+    double drift = 0;     // how far they went in the last kCourtDriftWindow frames without the
+                          // held place, px
     int seen = 0;         // consecutive frames they were measured in
     // The sum `back` frames before the newest (0 before the hold's first frame), one axis.
     double sum(int back, int axis) const {
         const int f = frames - 1 - back;
-        return f < 0 ? 0.0 : sums[static_cast<std::size_t>(2 * (f % (kCourtWindow + 1)) + axis)];
+        return f < 0 ? 0.0 : sums[static_cast<std::size_t>(kAxes * (f % kRing) + axis)];
     }
+    // A frame's court step; the held place stays until moved().
     void add(double dx, double dy) {
-        const double x = sum(0, 0) + dx, y = sum(0, 1) + dy;
-        const int slot = 2 * (frames % (kCourtWindow + 1));
-        sums[static_cast<std::size_t>(slot)] = x;
-        sums[static_cast<std::size_t>(slot + 1)] = y;
+        const std::array<double, kAxes> next = {sum(0, CourtX) + dx, sum(0, CourtY) + dy, sum(0, HeldX), sum(0, HeldY)};
+        std::copy(next.begin(), next.end(), sums.begin() + kAxes * (frames % kRing));
         ++frames;
     }
+    // The held place moved with them this frame.
+    void moved(double dx, double dy) {
+        sums[static_cast<std::size_t>(kAxes * ((frames - 1) % kRing) + HeldX)] += dx;
+        sums[static_cast<std::size_t>(kAxes * ((frames - 1) % kRing) + HeldY)] += dy;
+    }
+    // Their sum over the last `window` frames, one axis.
+    double over(int window, int axis) const { return sum(0, axis) - sum(window, axis); }
 };
 
 // One followed marker: the paper's position buffer plus the convolution kernel.
@@ -123,6 +134,7 @@ struct Slot {
     double body_across = 0;         // and across it (she turned under the cover), px
     CourtFlow court;                // her body and court around a held place (court_flow.h)
     CourtPath court_path;           // and how they moved in this hold
+    bool withheld = false;          // held this frame, but reported lost (court_drifts())
     PositionBuffer trail;  // the last reported positions (the paper's position buffer)
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
 };
@@ -579,6 +591,11 @@ struct Tracker::Impl {
             if (s.r.state == TrackState::Lost) s.trail.clear();
             else s.trail.push(s.r.x, s.r.y);
             result.markers.push_back(s.r);
+            if (s.withheld) {
+                result.markers.back().state = TrackState::Lost;
+                result.markers.back().confidence = 0;
+            }
+            s.withheld = false;
         }
         frame_image = nullptr;
         return result;
@@ -820,6 +837,7 @@ struct Tracker::Impl {
                 s.r.x = resting ? s.hide_x : body.x;
                 s.r.y = resting ? s.hide_y : body.y;
                 s.held_still = resting;
+                s.withheld = resting && court_drifts(s, r);
                 // Her court is followed from frame to frame only while she is held at rest.
                 if (resting) s.court.capture(img, s.r.x, s.r.y, r);
                 else s.court.clear();
@@ -860,17 +878,21 @@ struct Tracker::Impl {
         const double sx = plausible ? step.dx : 0, sy = plausible ? step.dy : 0;
         CourtPath& c = s.court_path;
         c.add(sx, sy);
-        const double wx = c.sum(0, 0) - c.sum(kCourtWindow, 0), wy = c.sum(0, 1) - c.sum(kCourtWindow, 1);
+        const double wx = c.over(kCourtWindow, CourtPath::CourtX), wy = c.over(kCourtWindow, CourtPath::CourtY);
         // Once walking, she walks on while they keep half that pace (they jitter about it).
         const double walked = std::hypot(wx, wy);
         const bool walks = walked >= (c.walks ? 0.5 : 1.0) * kCourtWalkRadii * r;
         if (walks) {
             // The whole window's walk when she sets off, then each frame's step.
-            s.hide_x += c.walks ? sx : wx;
-            s.hide_y += c.walks ? sy : wy;
+            const double mx = c.walks ? sx : wx, my = c.walks ? sy : wy;
+            s.hide_x += mx;
+            s.hide_y += my;
+            c.moved(mx, my);
         }
         c.walks = walks;
         c.walked = walked;
+        c.drift = std::hypot(c.over(kCourtDriftWindow, CourtPath::CourtX) - c.over(kCourtDriftWindow, CourtPath::HeldX),
+                             c.over(kCourtDriftWindow, CourtPath::CourtY) - c.over(kCourtDriftWindow, CourtPath::HeldY));
         c.seen = step.valid ? c.seen + 1 : 0;
     }
     static constexpr double kCourtWalkRadii = 0.4;
@@ -880,6 +902,14 @@ struct Tracker::Impl {
     bool court_rests(const Slot& s, double r) const {
         return s.court_path.seen >= kCourtWindow && s.court_path.walked < 0.5 * kCourtWalkRadii * r;
     }
+    // Whether her court has gone kCourtDriftRadii one way over the last kCourtDriftWindow frames
+    // of a hold at rest without the held place following (follow_court() moves it only with a
+    // brisk walk). Its steps follow a walk by half to four fifths of it and miss a slow one
+    // (court_flow.h), so the held place may have been left behind: she is still held (and taken
+    // back as a held queen where her marker shows), but reported lost, the honest answer for a
+    // robot arm, and the last report stays where she was seen to rest (docs/evaluation.md).
+    bool court_drifts(const Slot& s, double r) const { return s.court_path.drift >= kCourtDriftRadii * r; }
+    static constexpr double kCourtDriftRadii = 0.6;
     static constexpr double kCourtMaxStepRadii = 0.3;
     static constexpr double kCourtReserveScale = 1.25;  // room for a marker that grows a little
 

@@ -731,6 +731,37 @@ TEST(Tracker, AQueenTakenBackAfterWalkingOffIsNotPulledBackToWhereSheWasHeld) {
     }));
 }
 
+// `occluded` seed 68 again, before her marker shows: she rests under a pile, walks off under it
+// from frame 86, 28 px by frame 101, and her court's steps add up to a third of that, never to
+// the 4-frame walk that moves the held place. Held where she rested, she was reported 7.7-28 px
+// off in frames 91-101. From frame 95 her court has drifted more than 0.6 radii over the last
+// 12 frames with the held place left behind, and she is reported lost there; she is still
+// held, and taken back in frame 102.
+TEST(Tracker, AHeldQueenWhoseCourtDriftsOffIsReportedLost) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 68;
+    Tracker fusion;
+    double rest_x = 0, rest_y = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 44, 80, 102, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (f == 80) {
+            rest_x = truth.x;
+            rest_y = truth.y;
+        }
+        if (f <= 85) {
+            ASSERT_NE(m.state, TrackState::Lost) << "frame " << f << ": resting, she is held and reported";
+            EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 1.0) << "frame " << f;
+        } else if (f >= 95 && f <= 98) {
+            EXPECT_LT(truth.visible, 0.01) << "frame " << f << ": her marker must be hidden for this test to mean anything";
+            EXPECT_GT(std::hypot(truth.x - rest_x, truth.y - rest_y), 14.0) << "frame " << f << ": she must have walked off";
+            EXPECT_EQ(m.state, TrackState::Lost) << "frame " << f << ": reported " << std::hypot(m.x - truth.x, m.y - truth.y) << " px off";
+        }
+        if (f == 102) {
+            EXPECT_NE(m.state, TrackState::Lost) << "taken back where her marker shows";
+            EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 2.0);
+        }
+    }));
+}
+
 // `occluded` seed 32 again, before her marker shows: from frame 391 she walks off under the pile
 // that hides her, 16 px by frame 403, and her patch (the pile) never slides. Held where she
 // rested, she was reported 7-15 px off in frames 397-403. Her body and court walk with her, and
