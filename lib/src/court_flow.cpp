@@ -18,6 +18,7 @@ constexpr double kInlierPx = 0.35;        // how closely a block must follow the
 constexpr double kMaxTurn = 0.05;         // rad per frame; a queen turns slower
 constexpr double kMinSpread = 5.0 / 255;  // grey-level spread a block needs, of full scale
 constexpr int kMaxHypotheses = 400;
+constexpr int kLanes = 4;  // shifts correlated at once (match_block)
 
 int block_half(double radius) { return std::max(2, static_cast<int>(radius / 2)); }
 // A walking queen steps 1-3 px a frame at 11-px markers; the search scales with the marker.
@@ -82,6 +83,8 @@ void CourtFlow::reserve(double radius) {
     detail::make_room(values_, most_blocks(radius) * side * side);
     detail::make_room(moved_, most_blocks(radius));
     detail::make_room(scores_, span * span);
+    detail::make_room(area_, (side + span - 1) * (side + span - 1) + kLanes);
+    detail::make_room(shift_sums_, 3 * span);
 }
 
 void CourtFlow::capture(const ImageView& image, double x, double y, double radius) {
@@ -91,8 +94,10 @@ void CourtFlow::capture(const ImageView& image, double x, double y, double radiu
     half_ = block_half(radius);
     search_ = block_search(radius);
     reserve(radius);
-    const std::size_t span = 2 * search_ + 1;
+    const std::size_t span = 2 * search_ + 1, side = 2 * half_ + 1;
     scores_.resize(span * span);
+    area_.resize((side + span - 1) * (side + span - 1) + kLanes);
+    shift_sums_.resize(3 * span);
     const double min_spread = kMinSpread * image.max_value();
     if (image.format == PixelFormat::Gray8) capture_impl(image.as8(), x, y, radius, min_spread);
     else capture_impl(image.as16(), x, y, radius, min_spread);
@@ -100,30 +105,51 @@ void CourtFlow::capture(const ImageView& image, double x, double y, double radiu
 
 template <class Pixel>
 bool CourtFlow::match_block(const ImageViewT<Pixel>& img, const Block& b, double& dx, double& dy) {
-    const int side = 2 * half_ + 1, span = 2 * search_ + 1;
+    const int side = 2 * half_ + 1, span = 2 * search_ + 1, area = side + span - 1;
+    const std::size_t spans = static_cast<std::size_t>(span);
+    // The block's search area as floats, read once: each pixel serves side * side shifts.
+    float* a = area_.data();
+    for (int y = 0; y < area; ++y) {
+        const Pixel* row = img.row(b.y - search_ + y) + (b.x - search_);
+        for (int x = 0; x < area; ++x) a[y * area + x] = static_cast<float>(row[x]);
+    }
     const float* t = values_.data() + b.values;
     const double count = side * side;
+    double *s = shift_sums_.data(), *si = s + spans, *sii = si + spans;
     int best = -1;
     float top = -2;
-    for (int sy = 0; sy < span; ++sy)
-        for (int sx = 0; sx < span; ++sx) {
-            double s = 0, si = 0, sii = 0;
-            for (int v = 0; v < side; ++v) {
-                const Pixel* row = img.row(b.y - search_ + sy + v) + (b.x - search_ + sx);
-                const float* tr = t + v * side;
-                float acc = 0, ai = 0, aii = 0;
+    // A row of shifts at a time, kLanes of them at once with their sums held in registers (the
+    // loop across them vectorises); each shift's sums still add the same products in the same
+    // order as one shift at a time would: a row of the block in float, the rows in double.
+    for (int sy = 0; sy < span; ++sy) {
+        std::fill(s, s + 3 * spans, 0.0);
+        for (int v = 0; v < side; ++v) {
+            const float* row = a + (sy + v) * area;
+            const float* tr = t + v * side;
+            // (The last group reads up to kLanes - 1 floats past the row: area_ has room.)
+            for (int sx0 = 0; sx0 < span; sx0 += kLanes) {
+                float acc[kLanes] = {}, ai[kLanes] = {}, aii[kLanes] = {};
                 for (int u = 0; u < side; ++u) {
-                    const float p = static_cast<float>(row[u]);
-                    acc += tr[u] * p;
-                    ai += p;
-                    aii += p * p;
+                    const float tu = tr[u];
+                    const float* q = row + u + sx0;
+                    for (int k = 0; k < kLanes; ++k) {
+                        const float p = q[k];
+                        acc[k] += tu * p;
+                        ai[k] += p;
+                        aii[k] += p * p;
+                    }
                 }
-                s += acc;
-                si += ai;
-                sii += aii;
+                const int lanes = std::min(kLanes, span - sx0);
+                for (int k = 0; k < lanes; ++k) {
+                    s[sx0 + k] += acc[k];
+                    si[sx0 + k] += ai[k];
+                    sii[sx0 + k] += aii[k];
+                }
             }
-            const double var = sii - si * si / count;
-            const float sc = var > 0 ? static_cast<float>(s / (std::sqrt(var) * b.norm)) : 0.0f;
+        }
+        for (int sx = 0; sx < span; ++sx) {
+            const double var = sii[sx] - si[sx] * si[sx] / count;
+            const float sc = var > 0 ? static_cast<float>(s[sx] / (std::sqrt(var) * b.norm)) : 0.0f;
             const int k = sy * span + sx;
             scores_[static_cast<std::size_t>(k)] = sc;
             if (sc > top) {
@@ -131,6 +157,7 @@ bool CourtFlow::match_block(const ImageViewT<Pixel>& img, const Block& b, double
                 best = k;
             }
         }
+    }
     const int bx = best % span, by = best / span;
     // A peak on the border may lie beyond the search: the block went further, or is gone.
     if (top < kMinScore || bx == 0 || by == 0 || bx == span - 1 || by == span - 1) return false;
@@ -158,7 +185,9 @@ CourtStep CourtFlow::measure(const ImageView& image) {
     // Hypotheses from pairs of blocks that moved: a step at the marker and a turn about it,
     // d = t + w (-oy, ox). Every pair when few, an even spread of pairs when many.
     const std::vector<Motion>& m = moved_;
-    const auto moving = [](const Motion& v) { return std::hypot(v.dx, v.dy) >= kMinStepPx; };
+    // Squared lengths against squared bounds: these run some 10^5 times a held frame, and
+    // std::hypot took a fifth of the court's time.
+    const auto moving = [](const Motion& v) { return v.dx * v.dx + v.dy * v.dy >= kMinStepPx * kMinStepPx; };
     const std::size_t n = m.size();
     std::size_t movers = 0;
     for (const Motion& v : m) movers += moving(v);
@@ -170,8 +199,9 @@ CourtStep CourtFlow::measure(const ImageView& image) {
         double sxx = 0, sx = 0, sy = 0, sdx = 0, sdy = 0, sw = 0;
         for (const Motion& v : m) {
             const double px = tx - w * v.oy, py = ty + w * v.ox;
-            if (std::hypot(px, py) < kMinStepPx) continue;  // where it predicts no step it says nothing
-            if (std::hypot(v.dx - px, v.dy - py) >= kInlierPx) continue;
+            if (px * px + py * py < kMinStepPx * kMinStepPx) continue;  // where it predicts no step it says nothing
+            const double ex = v.dx - px, ey = v.dy - py;
+            if (ex * ex + ey * ey >= kInlierPx * kInlierPx) continue;
             ++count;
             sxx += v.ox * v.ox + v.oy * v.oy;
             sx += -v.oy;

@@ -64,7 +64,10 @@ private:
     std::vector<Block> blocks_;
     std::vector<float> values_;
     std::vector<Motion> moved_;  // scratch of measure()
-    std::vector<float> scores_;  // scratch of match_block(), one correlation per shift (sized by capture())
+    // Scratch of match_block(), sized by capture(): one correlation per shift, the search area
+    // as floats, and a row of shifts' sums over the block.
+    std::vector<float> scores_, area_;
+    std::vector<double> shift_sums_;
 };
 
 }  // namespace whycomb
