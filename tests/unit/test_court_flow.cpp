@@ -96,3 +96,32 @@ TEST(CourtFlow, FlatOrOffTheImageCapturesNothing) {
     flow.capture(view(still), -500, -500, kRadius);
     EXPECT_FALSE(flow.captured());
 }
+
+// A 16-bit camera (the same scene at 257 times the grey levels, as a 12-bit sensor scaled up
+// gives) gives the same step: the correlation ignores scale, and a flat block is flat at any
+// bit depth.
+TEST(CourtFlow, A16BitFrameGivesTheSameStep) {
+    const auto still = frame(0, 0, [](double&, double&) {});
+    const auto walked = frame(30, 90, [](double& x, double& y) {
+        x -= 1.3;
+        y += 0.8;
+    });
+    const auto wide = [](const std::vector<std::uint8_t>& px) {
+        std::vector<std::uint16_t> out(px.size());
+        for (std::size_t i = 0; i < px.size(); ++i) out[i] = static_cast<std::uint16_t>(257 * px[i]);
+        return out;
+    };
+    const auto still16 = wide(still), walked16 = wide(walked);
+    CourtFlow flow8, flow16;
+    flow8.capture(view(still), kCx, kCy, kRadius);
+    flow16.capture(ImageView(still16.data(), kSize, kSize, 2 * kSize), kCx, kCy, kRadius);
+    const CourtStep s8 = flow8.measure(view(walked));
+    const CourtStep s16 = flow16.measure(ImageView(walked16.data(), kSize, kSize, 2 * kSize));
+    ASSERT_TRUE(s8.valid);
+    ASSERT_TRUE(s16.valid);
+    EXPECT_NEAR(s16.dx, s8.dx, 0.01);
+    EXPECT_NEAR(s16.dy, s8.dy, 0.01);
+    EXPECT_NEAR(s16.dx, 1.3, 0.1);
+    EXPECT_NEAR(s16.dy, -0.8, 0.1);
+    EXPECT_EQ(s16.support, s8.support);
+}
