@@ -71,7 +71,7 @@ std::string validate(const TrackerParams& p) {
 namespace {
 
 constexpr int kCourtWindow = 4;        // frames over which the court must walk (court_flow.h)
-constexpr int kCourtDriftWindow = 12;  // frames over which it must not drift off (drifts())
+constexpr int kCourtDriftWindow = 12;  // frames over which it must not drift off (drift())
 
 // What a hold has seen of her court: its steps and the held place's moves, each summed frame
 // by frame, as a ring of the last kCourtDriftWindow + 1 sums, and whether they walked.
@@ -81,9 +81,6 @@ struct CourtPath {
     std::array<double, kAxes * kRing> sums{};
     int frames = 0;       // frames measured in this hold
     bool walks = false;   // they walked in the last kCourtWindow frames
-    double walked = 0;    // how far, px
-    double drift = 0;     // how far they went in the last kCourtDriftWindow frames without the
-                          // held place, px
     int seen = 0;         // consecutive frames they were measured in
     // The sum `back` frames before the newest (0 before the hold's first frame), one axis.
     double sum(int back, int axis) const {
@@ -103,6 +100,13 @@ struct CourtPath {
     }
     // Their sum over the last `window` frames, one axis.
     double over(int window, int axis) const { return sum(0, axis) - sum(window, axis); }
+    // How far they walked in the last kCourtWindow frames, px.
+    double walked() const { return std::hypot(over(kCourtWindow, CourtX), over(kCourtWindow, CourtY)); }
+    // How far they went in the last kCourtDriftWindow frames without the held place, px.
+    double drift() const {
+        return std::hypot(over(kCourtDriftWindow, CourtX) - over(kCourtDriftWindow, HeldX),
+                          over(kCourtDriftWindow, CourtY) - over(kCourtDriftWindow, HeldY));
+    }
 };
 
 // One followed marker: the paper's position buffer plus the convolution kernel.
@@ -134,7 +138,6 @@ struct Slot {
     double body_across = 0;         // and across it (she turned under the cover), px
     CourtFlow court;                // her body and court around a held place (court_flow.h)
     CourtPath court_path;           // and how they moved in this hold
-    bool withheld = false;          // held this frame, but reported lost (court_drifts())
     PositionBuffer trail;  // the last reported positions (the paper's position buffer)
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
 };
@@ -291,7 +294,7 @@ struct Tracker::Impl {
     // (followed by her body or carried on) are kept: they give her heading. True when the trail
     // was cleared so.
     bool leave_hold(Slot& s, double px, double py) const {
-        const bool held = s.hidden_frames > 0 && s.held_still;
+        const bool held = held_at_rest(s);
         s.hidden_frames = 0;
         s.held_still = false;
         if (!held) return false;
@@ -300,6 +303,9 @@ struct Tracker::Impl {
         s.trail.clear();
         return true;
     }
+
+    // Whether the slot's last report was the held place of a queen held at rest.
+    static bool held_at_rest(const Slot& s) { return s.hidden_frames > 0 && s.held_still; }
 
     void update_velocity(Slot& s, bool had_position, double px, double py) {
         if (had_position) {
@@ -591,11 +597,11 @@ struct Tracker::Impl {
             if (s.r.state == TrackState::Lost) s.trail.clear();
             else s.trail.push(s.r.x, s.r.y);
             result.markers.push_back(s.r);
-            if (s.withheld) {
+            // Held there, but her court says she may have left it (court_drifts()).
+            if (held_at_rest(s) && court_drifts(s, std::max(s.conv.shape().a, 2.0))) {
                 result.markers.back().state = TrackState::Lost;
                 result.markers.back().confidence = 0;
             }
-            s.withheld = false;
         }
         frame_image = nullptr;
         return result;
@@ -837,7 +843,6 @@ struct Tracker::Impl {
                 s.r.x = resting ? s.hide_x : body.x;
                 s.r.y = resting ? s.hide_y : body.y;
                 s.held_still = resting;
-                s.withheld = resting && court_drifts(s, r);
                 // Her court is followed from frame to frame only while she is held at rest.
                 if (resting) s.court.capture(img, s.r.x, s.r.y, r);
                 else s.court.clear();
@@ -880,8 +885,7 @@ struct Tracker::Impl {
         c.add(sx, sy);
         const double wx = c.over(kCourtWindow, CourtPath::CourtX), wy = c.over(kCourtWindow, CourtPath::CourtY);
         // Once walking, she walks on while they keep half that pace (they jitter about it).
-        const double walked = std::hypot(wx, wy);
-        const bool walks = walked >= (c.walks ? 0.5 : 1.0) * kCourtWalkRadii * r;
+        const bool walks = c.walked() >= (c.walks ? 0.5 : 1.0) * kCourtWalkRadii * r;
         if (walks) {
             // The whole window's walk when she sets off, then each frame's step.
             const double mx = c.walks ? sx : wx, my = c.walks ? sy : wy;
@@ -890,9 +894,6 @@ struct Tracker::Impl {
             c.moved(mx, my);
         }
         c.walks = walks;
-        c.walked = walked;
-        c.drift = std::hypot(c.over(kCourtDriftWindow, CourtPath::CourtX) - c.over(kCourtDriftWindow, CourtPath::HeldX),
-                             c.over(kCourtDriftWindow, CourtPath::CourtY) - c.over(kCourtDriftWindow, CourtPath::HeldY));
         c.seen = step.valid ? c.seen + 1 : 0;
     }
     static constexpr double kCourtWalkRadii = 0.4;
@@ -900,7 +901,7 @@ struct Tracker::Impl {
     // Whether her court was seen in each of the last kCourtWindow frames and stood still (less
     // than half the walk that moves a hold).
     bool court_rests(const Slot& s, double r) const {
-        return s.court_path.seen >= kCourtWindow && s.court_path.walked < 0.5 * kCourtWalkRadii * r;
+        return s.court_path.seen >= kCourtWindow && s.court_path.walked() < 0.5 * kCourtWalkRadii * r;
     }
     // Whether her court has gone kCourtDriftRadii one way over the last kCourtDriftWindow frames
     // of a hold at rest without the held place following (follow_court() moves it only with a
@@ -908,7 +909,7 @@ struct Tracker::Impl {
     // (court_flow.h), so the held place may have been left behind: she is still held (and taken
     // back as a held queen where her marker shows), but reported lost, the honest answer for a
     // robot arm, and the last report stays where she was seen to rest (docs/evaluation.md).
-    bool court_drifts(const Slot& s, double r) const { return s.court_path.drift >= kCourtDriftRadii * r; }
+    bool court_drifts(const Slot& s, double r) const { return s.court_path.drift() >= kCourtDriftRadii * r; }
     static constexpr double kCourtDriftRadii = 0.6;
     static constexpr double kCourtMaxStepRadii = 0.3;
     static constexpr double kCourtReserveScale = 1.25;  // room for a marker that grows a little
