@@ -139,6 +139,8 @@ struct Slot {
     CourtFlow court;                // her body and court around a held place (court_flow.h)
     CourtPath court_path;           // and how they moved in this hold
     PositionBuffer trail;  // the last reported positions (the paper's position buffer)
+    double gone_vx = 0, gone_vy = 0;  // its velocity when it was lost (trail.velocity()) ...
+    double gone_speed_error = 0;      // ... and that velocity's standard error
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
 };
 
@@ -327,6 +329,10 @@ struct Tracker::Impl {
         if (p.method == Method::WhyComb) s.quality *= kLostQualityDecay;
         // The body patch is kept: it tells whether a faint edge found later is the queen's.
         s.hidden_frames = 0;
+        if (s.r.state != TrackState::Lost) {
+            s.trail.velocity(s.gone_vx, s.gone_vy);
+            s.gone_speed_error = s.trail.velocity_error();
+        }
         s.r.state = TrackState::Lost;
         s.r.confidence = 0;
         s.vx = s.vy = 0;
@@ -722,7 +728,8 @@ struct Tracker::Impl {
         }
         // A faint edge where a lost marker may be now counts only amid the queen's surroundings.
         if (m.valid && fusion && lost && m.score < p.min_correlation + kReacquireMargin &&
-            !(s.body.captured() && s.body.match(img, m.x, m.y, 2).score >= kQueenAround))
+            !(s.body.captured() && s.body.match(img, m.x, m.y, 2).score >= kQueenAround) &&
+            !(ahead_of_walk(s, m.x, m.y, r) && print_correlation(s, img, m) >= kFaintAlonePrint))
             m.valid = false;
         // It may have walked on while hidden: look where it could be now, and take only a
         // clearly visible marker (most of its edge and rim seen).
@@ -865,6 +872,18 @@ struct Tracker::Impl {
         update_velocity(s, had_position && !walked_off, px0, py0);
         capture_body(s, img);
     }
+
+    // Whether (x, y) lies ahead of where a walking marker was lost, along the way it walked
+    // (within about 27 degrees of it): where it would be had it walked on under the bee.
+    bool ahead_of_walk(const Slot& s, double x, double y, double r) const {
+        const double speed = std::hypot(s.gone_vx, s.gone_vy);
+        if (speed - kWalkSignificance * s.gone_speed_error <= kRestSpeedRadii * r) return false;
+        const double dx = x - s.r.x, dy = y - s.r.y;
+        const double along = (dx * s.gone_vx + dy * s.gone_vy) / speed;
+        const double across = std::abs(dx * s.gone_vy - dy * s.gone_vx) / speed;
+        return along > 0 && across <= kAheadSlope * along + kPaceSlackPx;
+    }
+    static constexpr double kAheadSlope = 0.5;
 
     // A resting queen held under the bees that hide her may walk off under them: the pile stays
     // and so does her patch, but her body and her court move with her (court_flow.h). Once they
@@ -1044,6 +1063,7 @@ struct Tracker::Impl {
     static constexpr double kReacquireMargin = 0.2;   // extra edge score to resume from lost ...
     static constexpr double kFaintReacquireMargin = 0.1;  // ... or this much amid the queen's body
     static constexpr double kQueenAround = 0.3;       // body match that says the queen is still there
+    static constexpr double kFaintAlonePrint = 0.4;   // ... or print correlation that says it is her
     static constexpr double kLostNearRadii = 4.0;    // widest window at the lost threshold
     static constexpr double kFarWindowRadii = 8.0;    // widest kernel search for a lost marker
     static constexpr double kFarScore = 0.65;         // edge score to re-acquire it far away

@@ -762,6 +762,58 @@ TEST(Tracker, AHeldQueenWhoseCourtDriftsOffIsReportedLost) {
     }));
 }
 
+// `occluded` 4000x3000 seed 23 (150 frames): a queen walking slowly under a worker (2 px a
+// frame, under the speed at which a hidden queen is carried on) is lost in frame 133. From frame
+// 141 her marker shows again a step from where she was lost, 24-39 % of it, and the kernel finds
+// its edge (0.30-0.39), but her surroundings no longer match there (0.19 -> 0.00: the worker
+// that hid her has moved on), so that faint edge did not count: she stayed lost to the end, 20-37
+// px away. It lies ahead along the way she walked when lost and correlates clearly with her
+// print (0.44 in frame 142), and that now takes her back.
+TEST(Tracker, ALostQueenShowingAgainUnlikeHerSurroundingsIsTakenBackByHerPrint) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 23;
+    cfg.frames = 150;
+    cfg.width = 4000;
+    cfg.height = 3000;
+    Tracker fusion;
+    int lost_hidden = 0, back = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 114, 133, 149, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (f <= 140) {
+            if (truth.visible < 0.01 && m.state == TrackState::Lost) ++lost_hidden;
+            return;
+        }
+        EXPECT_GT(truth.visible, 0.2) << "frame " << f << ": her marker must show for this test to mean anything";
+        if (f < 143) return;
+        ASSERT_NE(m.state, TrackState::Lost) << "frame " << f << ": she shows again a step from where she was lost";
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 2.0) << "frame " << f;
+        ++back;
+    }));
+    EXPECT_GE(lost_hidden, 5) << "she must be lost while hidden for this test to mean anything";
+    EXPECT_EQ(back, 7);
+}
+
+// `occluded` seed 67: a resting queen is lost under a worker in frame 38. In frame 43 the edge
+// kernel finds a ring of the comb 23 px away, as faint (0.30) and as like her print (0.48) as
+// the walking queen of the test above, with her surroundings not there either (0.04). A resting
+// queen has no way she walked: followed there, the ring was reported for 80 frames while her
+// marker, 85 % in view at times, was 23 px away.
+TEST(Tracker, AFaintRingAwayFromAResterLostIsNotTakenForHer) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 67;
+    Tracker fusion;
+    int lost = 0, reports = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 0, 38, 60, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (m.state == TrackState::Lost) {
+            ++lost;
+            return;
+        }
+        ++reports;
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f;
+    }));
+    EXPECT_GE(lost, 5) << "she must be lost for this test to mean anything";
+    EXPECT_GE(reports, 5) << "she is taken back where her marker shows";
+}
+
 // `occluded` seed 32 again, before her marker shows: from frame 391 she walks off under the pile
 // that hides her, 16 px by frame 403, and her patch (the pile) never slides. Held where she
 // rested, she was reported 7-15 px off in frames 397-403. Her body and court walk with her, and
