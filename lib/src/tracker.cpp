@@ -809,7 +809,8 @@ struct Tracker::Impl {
         // Nor does a faint edge count where her surroundings barely match any more: she may have
         // left the view (a shot without her, the patch at 0.51), and a curled larva where her
         // marker was scores as faintly (followed for 39 frames on falsepos seed 4).
-        if (kernel_ok && fusion && !lost && m.score < kWeakKernel && !(body.valid && body.score >= kFaintBodyScore))
+        if (kernel_ok && fusion && !lost && m.score < kWeakKernel && !(body.valid && body.score >= kFaintBodyScore) &&
+            !continues_walk(s, m, r))
             kernel_ok = false;
         // Nor a faint edge that does not look like her print at all, unless her surroundings
         // match as they do while she is held: a cut to a shot without her can leave the comb
@@ -884,6 +885,18 @@ struct Tracker::Impl {
         return along > 0 && across <= kAheadSlope * along + kPaceSlackPx;
     }
     static constexpr double kAheadSlope = 0.5;
+
+    // Whether a kernel match lies where a walking marker's pace puts it this frame: the position
+    // buffer's slope at kWalkSpeedRadii a frame or more, standing out of its scatter, carried one
+    // frame on from the last report, within kOnPaceRadii.
+    bool continues_walk(const Slot& s, const ConvMatch& m, double r) const {
+        if (s.hidden_frames > 0) return false;
+        const double speed = s.hide_speed();
+        if (speed < kWalkSpeedRadii * r || speed - kWalkSignificance * s.hide_speed_error <= kRestSpeedRadii * r)
+            return false;
+        return std::hypot(m.x - (s.r.x + s.hide_vx), m.y - (s.r.y + s.hide_vy)) <= kOnPaceRadii * r;
+    }
+    static constexpr double kOnPaceRadii = 0.2;
 
     // A resting queen held under the bees that hide her may walk off under them: the pile stays
     // and so does her patch, but her body and her court move with her (court_flow.h). Once they

@@ -814,6 +814,28 @@ TEST(Tracker, AFaintRingAwayFromAResterLostIsNotTakenForHer) {
     EXPECT_GE(reports, 5) << "she is taken back where her marker shows";
 }
 
+// `occluded` seed 28: the queen walks on at 2-2.5 px a frame under a pile of workers that leaves
+// at most 7 % of her marker in view for 40 frames. The edge kernel stays on her (0.22-0.28, within
+// 2 px), but from frame 62 her surroundings match under 0.6, where a faint edge counted as hers
+// no longer (she may have left the view): lost there, she walked 60 px before she was found
+// again in frame 102, the carried-over error reaching 60 px (mean error 2.39 px). An edge just
+// where her walk puts her this frame is hers: she is followed while she walks on.
+TEST(Tracker, AWalkingQueenUnderAPileIsFollowedByTheEdgeThatKeepsHerPace) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 28;
+    Tracker fusion;
+    int followed = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 20, 62, 100, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (f <= 82) {
+            EXPECT_LT(truth.visible, 0.1) << "frame " << f << ": her marker must be all but hidden for this test to mean anything";
+        }
+        if (m.state == TrackState::Lost) return;
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f;
+        if (f <= 82) ++followed;
+    }));
+    EXPECT_EQ(followed, 21) << "followed under the pile";
+}
+
 // `occluded` seed 32 again, before her marker shows: from frame 391 she walks off under the pile
 // that hides her, 16 px by frame 403, and her patch (the pile) never slides. Held where she
 // rested, she was reported 7-15 px off in frames 397-403. Her body and court walk with her, and
