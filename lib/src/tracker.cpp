@@ -878,7 +878,7 @@ struct Tracker::Impl {
     // (within about 27 degrees of it): where it would be had it walked on under the bee.
     bool ahead_of_walk(const Slot& s, double x, double y, double r) const {
         const double speed = std::hypot(s.gone_vx, s.gone_vy);
-        if (speed - kWalkSignificance * s.gone_speed_error <= kRestSpeedRadii * r) return false;
+        if (!walking(speed, s.gone_speed_error, r)) return false;
         const double dx = x - s.r.x, dy = y - s.r.y;
         const double along = (dx * s.gone_vx + dy * s.gone_vy) / speed;
         const double across = std::abs(dx * s.gone_vy - dy * s.gone_vx) / speed;
@@ -892,8 +892,7 @@ struct Tracker::Impl {
     bool continues_walk(const Slot& s, const ConvMatch& m, double r) const {
         if (s.hidden_frames > 0) return false;
         const double speed = s.hide_speed();
-        if (speed < kWalkSpeedRadii * r || speed - kWalkSignificance * s.hide_speed_error <= kRestSpeedRadii * r)
-            return false;
+        if (speed < kWalkSpeedRadii * r || trail_rests(s, r)) return false;
         return std::hypot(m.x - (s.r.x + s.hide_vx), m.y - (s.r.y + s.hide_vy)) <= kOnPaceRadii * r;
     }
     static constexpr double kOnPaceRadii = 0.2;
@@ -972,7 +971,11 @@ struct Tracker::Impl {
     // Whether the trail shows the marker resting: no walk beyond its own jitter (two standard
     // errors of its velocity).
     static bool trail_rests(const Slot& s, double r) {
-        return s.hide_speed() - kWalkSignificance * s.hide_speed_error <= kRestSpeedRadii * r;
+        return !walking(s.hide_speed(), s.hide_speed_error, r);
+    }
+    // Whether a speed with that standard error is a walk: above resting by more than its scatter.
+    static bool walking(double speed, double error, double r) {
+        return speed - kWalkSignificance * error > kRestSpeedRadii * r;
     }
 
     // A walking queen whose marker is wholly hidden walks on: carry her along the velocity she had
