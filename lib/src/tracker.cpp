@@ -107,6 +107,8 @@ struct CourtPath {
         return std::hypot(over(kCourtDriftWindow, CourtX) - over(kCourtDriftWindow, HeldX),
                           over(kCourtDriftWindow, CourtY) - over(kCourtDriftWindow, HeldY));
     }
+    // How far they have moved the held place in this hold, px.
+    double led() const { return std::hypot(sum(0, HeldX), sum(0, HeldY)); }
 };
 
 // One followed marker: the paper's position buffer plus the convolution kernel.
@@ -603,8 +605,9 @@ struct Tracker::Impl {
             if (s.r.state == TrackState::Lost) s.trail.clear();
             else s.trail.push(s.r.x, s.r.y);
             result.markers.push_back(s.r);
-            // Held there, but her court says she may have left it (court_drifts()).
-            if (held_at_rest(s) && court_drifts(s, std::max(s.conv.shape().a, 2.0))) {
+            // Held there, but her court says she may have left it (court_drifts(), court_led_far()).
+            const double r = std::max(s.conv.shape().a, 2.0);
+            if (held_at_rest(s) && (court_drifts(s, r) || court_led_far(s, r))) {
                 result.markers.back().state = TrackState::Lost;
                 result.markers.back().confidence = 0;
             }
@@ -941,6 +944,11 @@ struct Tracker::Impl {
     // back as a held queen where her marker shows), but reported lost, the honest answer for a
     // robot arm, and the last report stays where she was seen to rest (docs/evaluation.md).
     bool court_drifts(const Slot& s, double r) const { return s.court_path.drift() >= kCourtDriftRadii * r; }
+    // Whether her court has moved the held place kCourtDriftRadii from where she was seen to
+    // rest: its steps come late and fall short of her walk, so she may be a radius or more on by
+    // then, and is reported lost the same way (4000x3000 seed 6: the hold led 8 px while she
+    // walked 15 px off, reported 7.3-12.3 px off in frames 112-114 with under 9 % in view).
+    bool court_led_far(const Slot& s, double r) const { return s.court_path.led() >= kCourtDriftRadii * r; }
     static constexpr double kCourtDriftRadii = 0.6;
     static constexpr double kCourtMaxStepRadii = 0.3;
     static constexpr double kCourtReserveScale = 1.25;  // room for a marker that grows a little

@@ -762,6 +762,33 @@ TEST(Tracker, AHeldQueenWhoseCourtDriftsOffIsReportedLost) {
     }));
 }
 
+// `occluded` seed 68 a third time: she rests under a pile from frame 510 and walks off under it
+// from about frame 520 (a faint edge shows her in frame 522, and a new hold starts at the place
+// she rested). Her court's steps move the held place this time, but late and short of her walk:
+// it was reported 7.1-7.8 px off in frames 529-534 with at most 8 % of her marker in view. Once
+// the court has led the hold 0.6 radii from where she rested she is still held, but reported
+// lost; she is taken back where her marker shows. (Frames 526-528, before the court leads the
+// hold at all, are still reported 7.3-9.3 px off.)
+TEST(Tracker, AHeldQueenLedFarByHerCourtIsReportedLost) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 68;
+    Tracker fusion;
+    int held_hidden = 0, withheld = 0, back = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 490, 505, 540, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (m.state == TrackState::Lost) {
+            if (f >= 529 && f <= 534) ++withheld;
+            return;
+        }
+        const double error = std::hypot(m.x - truth.x, m.y - truth.y);
+        if (f <= 521 && truth.visible < 0.01) ++held_hidden;
+        if (f <= 521 || f >= 529) EXPECT_LT(error, 7.0) << "frame " << f << " (" << truth.visible << " in view)";
+        if (f >= 535 && error < 2.0) ++back;
+    }));
+    EXPECT_GE(held_hidden, 8) << "she must be held hidden for this test to mean anything";
+    EXPECT_GE(withheld, 5);
+    EXPECT_EQ(back, 6) << "taken back where her marker shows";
+}
+
 // `occluded` 4000x3000 seed 23 (150 frames): a queen walking slowly under a worker (2 px a
 // frame, under the speed at which a hidden queen is carried on) is lost in frame 133. From frame
 // 141 her marker shows again a step from where she was lost, 24-39 % of it, and the kernel finds
@@ -839,7 +866,8 @@ TEST(Tracker, AWalkingQueenUnderAPileIsFollowedByTheEdgeThatKeepsHerPace) {
 // `occluded` seed 32 again, before her marker shows: from frame 391 she walks off under the pile
 // that hides her, 16 px by frame 403, and her patch (the pile) never slides. Held where she
 // rested, she was reported 7-15 px off in frames 397-403. Her body and court walk with her, and
-// the held place now moves with them.
+// the held place now moves with them; from frame 398, led 0.6 radii, it is too uncertain to
+// report (AHeldQueenLedFarByHerCourtIsReportedLost), and in frame 403 the kernel finds her edge.
 TEST(Tracker, AQueenWhoWalksOffUnderAPileIsFollowedByHerCourt) {
     synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
     cfg.seed = 32;
@@ -857,11 +885,14 @@ TEST(Tracker, AQueenWhoWalksOffUnderAPileIsFollowedByHerCourt) {
         if (f >= 392) {
             EXPECT_LT(truth.visible, 0.01) << "frame " << f << ": her marker must be hidden for this test to mean anything";
         }
-        if (m.state == TrackState::Lost) return;
+        if (m.state == TrackState::Lost) {
+            EXPECT_TRUE(f >= 398 && f <= 402) << "frame " << f;
+            return;
+        }
         ++reports;
         EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f;
     }));
-    EXPECT_EQ(reports, 14) << "she must be held while she walks off for this test to mean anything";
+    EXPECT_EQ(reports, 9) << "she must be held while she walks off for this test to mean anything";
 }
 
 // A queen walks on under a large worker that stands still: once it covers the marker, the patch
