@@ -82,6 +82,7 @@ struct CourtPath {
     int frames = 0;       // frames measured in this hold
     bool walks = false;   // they walked in the last kCourtWindow frames
     int seen = 0;         // consecutive frames they were measured in
+    bool drifted = false; // drift() reached kCourtDriftRadii in this hold
     // The sum `back` frames before the newest (0 before the hold's first frame), one axis.
     double sum(int back, int axis) const {
         const int f = frames - 1 - back;
@@ -109,6 +110,8 @@ struct CourtPath {
     }
     // How far they have moved the held place in this hold, px.
     double led() const { return std::hypot(sum(0, HeldX), sum(0, HeldY)); }
+    // How far they went in this whole hold without the held place, px.
+    double strayed() const { return std::hypot(sum(0, CourtX) - sum(0, HeldX), sum(0, CourtY) - sum(0, HeldY)); }
 };
 
 // One followed marker: the paper's position buffer plus the convolution kernel.
@@ -607,7 +610,7 @@ struct Tracker::Impl {
             result.markers.push_back(s.r);
             // Held there, but her court says she may have left it (court_drifts(), court_led_far()).
             const double r = std::max(s.conv.shape().a, 2.0);
-            if (held_at_rest(s) && (court_drifts(s, r) || court_led_far(s, r))) {
+            if (held_at_rest(s) && (court_drifts(s, r) || court_led_far(s, r) || court_stays_off(s, r))) {
                 result.markers.back().state = TrackState::Lost;
                 result.markers.back().confidence = 0;
             }
@@ -929,6 +932,7 @@ struct Tracker::Impl {
         }
         c.walks = walks;
         c.seen = step.valid ? c.seen + 1 : 0;
+        if (c.drift() >= kCourtDriftRadii * r) c.drifted = true;
     }
     static constexpr double kCourtWalkRadii = 0.4;
 
@@ -949,6 +953,15 @@ struct Tracker::Impl {
     // then, and is reported lost the same way (4000x3000 seed 6: the hold led 8 px while she
     // walked 15 px off, reported 7.3-12.3 px off in frames 112-114 with under 9 % in view).
     bool court_led_far(const Slot& s, double r) const { return s.court_path.led() >= kCourtDriftRadii * r; }
+    // Whether her court, having drifted off in this hold, stays off: away from the held place,
+    // over the whole hold, by a walk's length (kCourtWalkRadii) or more. A slow walk-off slows
+    // the drift over the last 12 frames as she settles, and the held place was reported again
+    // 8-9 px off (`occluded` seed 59: the drift 0.62 radii in frame 87, 0.13-0.41 after, while
+    // the court stayed 0.45-0.58 radii off); where the court jitters about a resting queen it
+    // comes back (2592x1944 seed 22: drifted 0.63 radii, 0.27-0.39 off the hold after).
+    bool court_stays_off(const Slot& s, double r) const {
+        return s.court_path.drifted && s.court_path.strayed() >= kCourtWalkRadii * r;
+    }
     static constexpr double kCourtDriftRadii = 0.6;
     static constexpr double kCourtMaxStepRadii = 0.3;
     static constexpr double kCourtReserveScale = 1.25;  // room for a marker that grows a little

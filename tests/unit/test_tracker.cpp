@@ -789,6 +789,35 @@ TEST(Tracker, AHeldQueenLedFarByHerCourtIsReportedLost) {
     EXPECT_EQ(back, 6) << "taken back where her marker shows";
 }
 
+// `occluded` seed 59 again: held at rest from frame 50, she walks off under the worker from
+// frame 76, 9 px by frame 92, too slowly for her court's steps to move the hold. Her court
+// drifts 0.62 radii off the held place over the 12 frames to frame 87, which is reported lost,
+// and then slows with her (0.13-0.41 radii over 12 frames), and she was reported 8-9 px off
+// again in frames 88-92. Over the whole hold her court stays 0.45-0.58 radii off: the hold stays
+// reported lost until her marker shows again.
+TEST(Tracker, AHeldQueenWhoseCourtStaysOffIsReportedLost) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 59;
+    Tracker fusion;
+    int held = 0, withheld = 0, back = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 25, 51, 100, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (f >= 87 && f <= 92) {
+            EXPECT_LT(truth.visible, 0.1) << "frame " << f << ": her marker must be hidden for this test to mean anything";
+        }
+        if (m.state == TrackState::Lost) {
+            if (f >= 87 && f <= 92) ++withheld;
+            return;
+        }
+        const double error = std::hypot(m.x - truth.x, m.y - truth.y);
+        if (f <= 75) ++held;
+        if (f >= 87) EXPECT_LT(error, 7.0) << "frame " << f;
+        if (f >= 94 && error < 1.0) ++back;
+    }));
+    EXPECT_EQ(held, 25) << "she must be held at rest for this test to mean anything";
+    EXPECT_EQ(withheld, 6);
+    EXPECT_EQ(back, 7) << "taken back where her marker shows";
+}
+
 // `occluded` 4000x3000 seed 23 (150 frames): a queen walking slowly under a worker (2 px a
 // frame, under the speed at which a hidden queen is carried on) is lost in frame 133. From frame
 // 141 her marker shows again a step from where she was lost, 24-39 % of it, and the kernel finds
