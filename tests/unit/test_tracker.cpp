@@ -781,7 +781,9 @@ TEST(Tracker, AHeldQueenLedFarByHerCourtIsReportedLost) {
         }
         const double error = std::hypot(m.x - truth.x, m.y - truth.y);
         if (f <= 521 && truth.visible < 0.01) ++held_hidden;
-        if (f <= 521 || f >= 529) EXPECT_LT(error, 7.0) << "frame " << f << " (" << truth.visible << " in view)";
+        if (f <= 521 || f >= 529) {
+            EXPECT_LT(error, 7.0) << "frame " << f << " (" << truth.visible << " in view)";
+        }
         if (f >= 535 && error < 2.0) ++back;
     }));
     EXPECT_GE(held_hidden, 8) << "she must be held hidden for this test to mean anything";
@@ -810,7 +812,9 @@ TEST(Tracker, AHeldQueenWhoseCourtStaysOffIsReportedLost) {
         }
         const double error = std::hypot(m.x - truth.x, m.y - truth.y);
         if (f <= 75) ++held;
-        if (f >= 87) EXPECT_LT(error, 7.0) << "frame " << f;
+        if (f >= 87) {
+            EXPECT_LT(error, 7.0) << "frame " << f;
+        }
         if (f >= 94 && error < 1.0) ++back;
     }));
     EXPECT_EQ(held, 25) << "she must be held at rest for this test to mean anything";
