@@ -608,7 +608,8 @@ struct Tracker::Impl {
             if (s.r.state == TrackState::Lost) s.trail.clear();
             else s.trail.push(s.r.x, s.r.y);
             result.markers.push_back(s.r);
-            // Held there, but her court says she may have left it (court_drifts(), court_led_far()).
+            // Held there, but her court says she may have left it (court_drifts(), court_led_far(),
+            // court_stays_off()).
             const double r = std::max(s.conv.shape().a, 2.0);
             if (held_at_rest(s) && (court_drifts(s, r) || court_led_far(s, r) || court_stays_off(s, r))) {
                 result.markers.back().state = TrackState::Lost;
