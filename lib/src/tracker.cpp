@@ -786,6 +786,15 @@ struct Tracker::Impl {
         }
         const double body_moved = std::hypot(body.x - s.hide_x, body.y - s.hide_y);
         const bool was_resting = trail_rests(s, r);
+        // Where she rests, a faint edge is measured from her rest place too, not only from the
+        // last report: a worker crawling off a still queen drags the kernel with it by steps
+        // that each stay under the bound (`occluded` seed 70: 0.12 radii from where she rested,
+        // then 0.54, then 0.78, reported 10 px off for 17 frames with 5 % of her marker in view).
+        // A rest place far from the last report is not hers (a jump in the trail).
+        if (kernel_ok && fusion && !lost && m.score < kWeakKernel && s.hidden_frames == 0 && was_resting &&
+            std::hypot(s.hide_x - px0, s.hide_y - py0) <= kRestRadii * r &&
+            std::hypot(m.x - s.hide_x, m.y - s.hide_y) > kWeakStepRadii * r)
+            kernel_ok = false;
         // A queen that was walking when the marker vanished does not stop dead: surroundings that
         // stand still are a bee on top of her that does not move with her.
         const bool body_keeps_pace =

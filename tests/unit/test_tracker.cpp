@@ -822,6 +822,30 @@ TEST(Tracker, AHeldQueenWhoseCourtStaysOffIsReportedLost) {
     EXPECT_EQ(back, 7) << "taken back where her marker shows";
 }
 
+// `occluded` seed 70: the queen rests from frame 846 on while a worker crawls over her and
+// then off her, 95 % of her marker hidden from frame 854. The edge kernel's faint match (0.24)
+// went with the worker, 1.3 px from where she rested and then 5.7 px (0.54 radii), each step
+// from the last report under the half radius a faint edge may step, and she was reported 10 px
+// off for 17 frames. Measured from where she rests, that match is the worker's: she is held at
+// her rest place instead, 1 px off.
+TEST(Tracker, AFaintEdgeLeavingARestingQueenIsNotFollowed) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 70;
+    Tracker fusion;
+    int hidden = 0, reported = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 820, 846, 870, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (f >= 856) {
+            EXPECT_LT(truth.visible, 0.1) << "frame " << f << ": her marker must be hidden for this test to mean anything";
+            if (truth.visible < 0.1) ++hidden;
+        }
+        if (m.state == TrackState::Lost) return;
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f;
+        if (f >= 856) ++reported;
+    }));
+    EXPECT_EQ(hidden, 15);
+    EXPECT_GE(reported, 12) << "held where she rests";
+}
+
 // `occluded` 4000x3000 seed 23 (150 frames): a queen walking slowly under a worker (2 px a
 // frame, under the speed at which a hidden queen is carried on) is lost in frame 133. From frame
 // 141 her marker shows again a step from where she was lost, 24-39 % of it, and the kernel finds
