@@ -727,11 +727,18 @@ struct Tracker::Impl {
         // the window around her held place, look for her as for a lost marker, a little further
         // each frame, and take only a clearly visible marker that looks like her print
         // (`occluded` seed 32: her marker showed again 15 px from where she rested, and she was
-        // reported there, 15-17 px off, for six frames with 9-95 % of it in view).
+        // reported there, 15-17 px off, for six frames with 9-95 % of it in view). Half of a
+        // marker in view scores only 0.3-0.45; an edge that is no longer faint (kWeakKernel) is
+        // taken where it is clearly her print, as after a cut: `occluded` seed 84 set off as her
+        // hold began and was held 8-13 px behind her in frames 577-581, half her marker in view
+        // 11-15 px on (edge 0.42-0.43, print 0.66-0.70, from frame 580). In holds on 70
+        // sequences, no edge of that score beyond the window that was not hers read over 0.47
+        // like her print.
         if (fusion && !lost && s.hidden_frames > 0 && p.max_speed > 0 && s.edge.initialised() &&
             !(m.valid && m.score >= kWeakKernel)) {
-            const ConvMatch shown = clear_marker_within(s, img, px, py, r, s.hidden_frames, half);
-            if (shown.valid && print_correlation(s, img, shown) >= kReacquireAppearance) m = shown;
+            const ConvMatch shown = clear_marker_within(s, img, px, py, r, s.hidden_frames, half, kWeakKernel);
+            const double print = shown.valid ? print_correlation(s, img, shown) : 0.0;
+            if (shown.valid && print >= (shown.score >= kFarScore ? kReacquireAppearance : kCutAppearance)) m = shown;
         }
         // A faint edge where a lost marker may be now counts only amid the queen's surroundings.
         if (m.valid && fusion && lost && m.score < p.min_correlation + kReacquireMargin &&
@@ -978,13 +985,13 @@ struct Tracker::Impl {
 
     // The edge kernel's match where a hidden marker may have walked by now, `frames` frames at
     // its plausible speed from the prediction (up to kFarWindowRadii): valid only for a clearly
-    // visible marker (kFarScore), and only when that window is larger than `half`.
+    // visible marker (min_score), and only when that window is larger than `half`.
     ConvMatch clear_marker_within(const Slot& s, const ImageView& img, double px, double py, double r, int frames,
-                                  double half) const {
+                                  double half, double min_score = kFarScore) const {
         const double far = std::min(p.max_speed * r * (1 + frames) + 2.0, kFarWindowRadii * r);
         if (!(far > half)) return {};
         ConvMatch m = s.edge.match(img, px, py, far);
-        if (m.valid && m.score < kFarScore) m.valid = false;
+        if (m.valid && m.score < min_score) m.valid = false;
         return m;
     }
 

@@ -846,6 +846,26 @@ TEST(Tracker, AFaintEdgeLeavingARestingQueenIsNotFollowed) {
     EXPECT_GE(reported, 12) << "held where she rests";
 }
 
+// `occluded` seed 84: the queen sets off under a worker just as her hold begins (frame 572) and
+// is held behind her. From frame 579 half of her marker shows 11-15 px on, beyond the window
+// around the held place, its edge scoring 0.42-0.43 from frame 580: under the 0.65 of a
+// clearly visible marker, but clearly her print (0.66-0.70). She was reported at the held place
+// 10-13 px off, then lost; now she is taken back there.
+TEST(Tracker, AHalfShownQueenBeyondHerHoldIsTakenBackByHerPrint) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 84;
+    Tracker fusion;
+    int back = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 510, 580, 590, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        EXPECT_GT(truth.visible, 0.3) << "frame " << f << ": half her marker must show for this test to mean anything";
+        EXPECT_NE(m.state, TrackState::Lost) << "frame " << f;
+        if (m.state == TrackState::Lost) return;
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 2.0) << "frame " << f;
+        if (m.state == TrackState::Tracked) ++back;
+    }));
+    EXPECT_EQ(back, 11) << "followed by the kernel from where she shows";
+}
+
 // `occluded` 4000x3000 seed 23 (150 frames): a queen walking slowly under a worker (2 px a
 // frame, under the speed at which a hidden queen is carried on) is lost in frame 133. From frame
 // 141 her marker shows again a step from where she was lost, 24-39 % of it, and the kernel finds
