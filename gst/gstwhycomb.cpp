@@ -751,8 +751,9 @@ void install_properties(GObjectClass* gobject_class) {
         gobject_class, PROP_LOST_AFTER,
         g_param_spec_int(
             "lost-after", "Lost after",
-            "Frames a marker may stay tracked without any detection before it is declared lost. "
-            "Bounds the drift of a fully hidden marker; 0 = lost as soon as the detector misses it",
+            "Frames a marker may stay tracked without any detection (or, under the fusion, a plain "
+            "view of its print by the kernel) before it is declared lost. Bounds the drift of a "
+            "fully hidden marker; 0 = lost as soon as neither sees it",
             0, G_MAXINT, d.lost_after, kLive));
     g_object_class_install_property(
         gobject_class, PROP_MIN_CORRELATION,

@@ -128,6 +128,7 @@ struct Slot {
     ConvTracker conv;         // the paper's intensity kernel (the convolution baseline)
     EdgeRingTracker edge;     // the occlusion-robust edge kernel (the fusion)
     int lost_frames = 0;      // consecutive lost frames: how long since it was last seen
+    int frames_unseen = 0;    // frames since a detection or a plain view of it (lost_after)
     BodyTracker body;         // the queen's surroundings, for frames with the marker hidden
     ConvMatch body_now;       // where they are in the current frame (once body_checked)
     bool body_checked = false;
@@ -261,6 +262,7 @@ struct Tracker::Impl {
         s.r.confidence = std::clamp(0.5 + 0.5 * d.id_confidence, 0.0, 1.0);
         if (p.detector.family == MarkerFamily::WhyCon || !p.detector.decode_id) s.r.confidence = 1.0;
         s.r.frames_since_detection = 0;
+        s.frames_unseen = 0;
         s.threshold = d.threshold;
         // How the marker reads under the current light: fog changes it slowly, partial
         // occlusion lowers single readings, so keep a slowly decaying maximum.
@@ -695,13 +697,17 @@ struct Tracker::Impl {
     void track_without_detection(Slot& s, const ImageView& img) {
         const double px0 = s.r.x, py0 = s.r.y;
         s.r.frames_since_detection++;
+        s.frames_unseen++;
         if (p.method == Method::WhyCode || !s.conv.initialised() || img.empty()) {
             set_lost(s);
             return;
         }
         const bool fusion = p.method == Method::WhyComb;
-        if (fusion && s.r.frames_since_detection > p.lost_after) {
-            set_lost(s);  // a bound on how long the kernel alone may hold a marker
+        // A bound on how long the kernel alone may hold a marker it has not seen plainly
+        // (below) since the last detection.
+        const bool beyond_bound = fusion && s.frames_unseen > p.lost_after;
+        if (beyond_bound && s.r.state == TrackState::Lost) {
+            set_lost(s);
             return;
         }
         double px, py;
@@ -723,6 +729,18 @@ struct Tracker::Impl {
         ConvMatch m = fusion && s.edge.initialised() ? s.edge.match(img, px, py, half)
                                                      : s.conv.match(img, px, py, half);
         if (m.valid && fusion && m.score < needed) m.valid = false;
+        // Fog and defocus can keep the detector off a marker in plain view for longer than the
+        // bound (1920x1080 seed 62: frames 42-351, the kernel 0.2-1.1 px off her at edge scores
+        // of 0.60-0.79 and print correlations of 0.66-0.75; given up in frame 342 with 67 % of
+        // her marker in view): there a kernel match with most of its edge showing that is clearly
+        // her print, as where it takes her back after a cut, starts the bound over.
+        if (beyond_bound) {
+            if (!(m.valid && m.score >= kFarScore && print_correlation(s, img, m) >= kCutAppearance)) {
+                set_lost(s);
+                return;
+            }
+            s.frames_unseen = 0;
+        }
         // A queen held under a worker may have walked off under it: where she shows again, beyond
         // the window around her held place, look for her as for a lost marker, a little further
         // each frame, and take only a clearly visible marker that looks like her print
@@ -740,9 +758,14 @@ struct Tracker::Impl {
             const double print = shown.valid ? print_correlation(s, img, shown) : 0.0;
             if (shown.valid && print >= (shown.score >= kFarScore ? kReacquireAppearance : kCutAppearance)) m = shown;
         }
-        // A faint edge where a lost marker may be now counts only amid the queen's surroundings.
+        // A faint edge where a lost marker may be now counts only amid the queen's surroundings,
+        // and those only near where she was lost or ahead along her walk: a faint edge 3.4 radii
+        // off, with her surroundings matching 0.38 around it, took a queen back 44 px off her
+        // (1920x1080 seed 63); the faint edges that were hers lay within 0.6 radii or ahead.
+        const bool near_or_ahead =
+            std::hypot(m.x - px, m.y - py) <= kFaintNearRadii * r || ahead_of_walk(s, m.x, m.y, r);
         if (m.valid && fusion && lost && m.score < p.min_correlation + kReacquireMargin &&
-            !(s.body.captured() && s.body.match(img, m.x, m.y, 2).score >= kQueenAround) &&
+            !(near_or_ahead && s.body.captured() && s.body.match(img, m.x, m.y, 2).score >= kQueenAround) &&
             !(ahead_of_walk(s, m.x, m.y, r) && print_correlation(s, img, m) >= kFaintAlonePrint))
             m.valid = false;
         // It may have walked on while hidden: look where it could be now, and take only a
@@ -1117,6 +1140,7 @@ struct Tracker::Impl {
     static constexpr double kReacquireMargin = 0.2;   // extra edge score to resume from lost ...
     static constexpr double kFaintReacquireMargin = 0.1;  // ... or this much amid the queen's body
     static constexpr double kQueenAround = 0.3;       // body match that says the queen is still there
+    static constexpr double kFaintNearRadii = 2.0;    // ... within this of where she was lost
     static constexpr double kFaintAlonePrint = 0.4;   // ... or print correlation that says it is her
     static constexpr double kLostNearRadii = 4.0;    // widest window at the lost threshold
     static constexpr double kFarWindowRadii = 8.0;    // widest kernel search for a lost marker

@@ -866,6 +866,59 @@ TEST(Tracker, AHalfShownQueenBeyondHerHoldIsTakenBackByHerPrint) {
     EXPECT_EQ(back, 11) << "followed by the kernel from where she shows";
 }
 
+// `occluded` 1920x1080 seed 62: fog and defocus keep the detector off her marker from frame 42
+// to 351 while most of it is in view, and the kernel follows her. With the bound at five frames,
+// she was given up in frame 47 with 86 % of it showing; now a plain view of her print (most of
+// the edge, clearly her print) starts the bound over, and where it is not plain when the bound
+// runs out again (frame 53, two thirds in view), she is lost as before.
+TEST(Tracker, APlainViewOfHerPrintStartsTheBoundOver) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 62;
+    cfg.width = 1920;
+    cfg.height = 1080;
+    TrackerParams p;
+    p.lost_after = 5;
+    Tracker fusion(p);
+    int held = 0, lost = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 36, 42, 56, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        EXPECT_NE(m.state, TrackState::Detected) << "frame " << f << ": the detector must miss her for this test to mean anything";
+        if (f <= 52) {
+            EXPECT_GT(truth.visible, 0.7) << "frame " << f;
+            EXPECT_EQ(m.state, TrackState::Tracked) << "frame " << f;
+            if (m.state != TrackState::Tracked) return;
+            EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 1.5) << "frame " << f;
+            if (f >= 47) ++held;
+        } else if (m.state == TrackState::Lost) {
+            ++lost;
+        }
+    }));
+    EXPECT_EQ(held, 6) << "held beyond the bound while she is in plain view";
+    EXPECT_EQ(lost, 4) << "lost where the bound runs out and she is not";
+}
+
+// `occluded` 1920x1080 seed 62 is above. Seed 63: the queen walks off wholly hidden and is lost
+// in frame 296. In frame 304 a faint edge 36 px (3.4 radii) from where she was lost, not ahead
+// along her walk, with her surroundings matching 0.38 around it, took her back 44 px off her for
+// five frames. A faint edge counts amid her surroundings only near where she was lost (2 radii)
+// or ahead of her walk.
+TEST(Tracker, AFaintEdgeFarFromWhereSheWasLostDoesNotTakeHerBack) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 63;
+    cfg.width = 1920;
+    cfg.height = 1080;
+    Tracker fusion;
+    int hidden_lost = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 262, 296, 311, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (f >= 303 && f <= 308) {
+            EXPECT_LT(truth.visible, 0.01) << "frame " << f << ": her marker must be hidden for this test to mean anything";
+            if (m.state == TrackState::Lost) ++hidden_lost;
+        }
+        if (m.state == TrackState::Lost) return;
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f;
+    }));
+    EXPECT_EQ(hidden_lost, 6) << "lost while wholly hidden, not taken back elsewhere";
+}
+
 // `occluded` 4000x3000 seed 23 (150 frames): a queen walking slowly under a worker (2 px a
 // frame, under the speed at which a hidden queen is carried on) is lost in frame 133. From frame
 // 141 her marker shows again a step from where she was lost, 24-39 % of it, and the kernel finds

@@ -62,7 +62,9 @@ struct TrackerParams {
     // Higher declares `lost` sooner under occlusion; lower drifts onto the comb.
     double min_correlation = 0.2;
     // Frames a marker may stay `tracked` without any detection before it is declared `lost`.
-    // Bounds the drift of a fully hidden marker.
+    // Bounds the drift of a fully hidden marker. Under the fusion a plain view of it (the edge
+    // kernel's score >= 0.65 and clearly its print, >= 0.6) also starts the count over: fog and
+    // defocus can keep the detector off a marker in view for longer.
     int lost_after = 300;
     // Fastest plausible motion of a hidden marker, in marker radii per frame. A lost marker is
     // re-acquired only within the window grown by this much per frame since it was last seen,
