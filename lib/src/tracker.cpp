@@ -761,13 +761,14 @@ struct Tracker::Impl {
         // A faint edge where a lost marker may be now counts only amid the queen's surroundings,
         // and those only near where she was lost or ahead along her walk: a faint edge 3.4 radii
         // off, with her surroundings matching 0.38 around it, took a queen back 44 px off her
-        // (1920x1080 seed 63); the faint edges that were hers lay within 0.6 radii or ahead.
-        const bool near_or_ahead =
-            std::hypot(m.x - px, m.y - py) <= kFaintNearRadii * r || ahead_of_walk(s, m.x, m.y, r);
-        if (m.valid && fusion && lost && m.score < p.min_correlation + kReacquireMargin &&
-            !(near_or_ahead && s.body.captured() && s.body.match(img, m.x, m.y, 2).score >= kQueenAround) &&
-            !(ahead_of_walk(s, m.x, m.y, r) && print_correlation(s, img, m) >= kFaintAlonePrint))
-            m.valid = false;
+        // (1920x1080 seed 63); the faint edges that were hers lay within 0.8 radii or ahead.
+        if (m.valid && fusion && lost && m.score < p.min_correlation + kReacquireMargin) {
+            const bool ahead = ahead_of_walk(s, m.x, m.y, r);
+            const bool near = std::hypot(m.x - px, m.y - py) <= kFaintNearRadii * r;
+            const bool amid_her =
+                (near || ahead) && s.body.captured() && s.body.match(img, m.x, m.y, 2).score >= kQueenAround;
+            if (!amid_her && !(ahead && print_correlation(s, img, m) >= kFaintAlonePrint)) m.valid = false;
+        }
         // It may have walked on while hidden: look where it could be now, and take only a
         // clearly visible marker (most of its edge and rim seen).
         if (fusion && lost && !m.valid && p.max_speed > 0 && s.edge.initialised())

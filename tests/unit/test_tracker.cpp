@@ -566,6 +566,15 @@ namespace {
 // on, when the tracker has found the queen anew in the whole frame, `check(frame, truth,
 // marker)` for each. (The bees are simulated from the sequence's start; only frames from
 // `first` on are rendered.)
+// A preset's sequence of this seed at 1920x1080.
+synth::HiveConfig full_hd(synth::HivePreset preset, std::uint32_t seed) {
+    synth::HiveConfig cfg = synth::preset_config(preset);
+    cfg.seed = seed;
+    cfg.width = 1920;
+    cfg.height = 1080;
+    return cfg;
+}
+
 void replay_hive(const synth::HiveConfig& cfg, Tracker& tracker, int first, int checked_from, int last,
                  const std::function<void(int, const synth::FrameTruth&, const MarkerResult&)>& check) {
     synth::HiveSequence hive(cfg);
@@ -872,10 +881,7 @@ TEST(Tracker, AHalfShownQueenBeyondHerHoldIsTakenBackByHerPrint) {
 // the edge, clearly her print) starts the bound over, and where it is not plain when the bound
 // runs out again (frame 53, two thirds in view), she is lost as before.
 TEST(Tracker, APlainViewOfHerPrintStartsTheBoundOver) {
-    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
-    cfg.seed = 62;
-    cfg.width = 1920;
-    cfg.height = 1080;
+    const synth::HiveConfig cfg = full_hd(synth::HivePreset::Occluded, 62);
     TrackerParams p;
     p.lost_after = 5;
     Tracker fusion(p);
@@ -902,10 +908,7 @@ TEST(Tracker, APlainViewOfHerPrintStartsTheBoundOver) {
 // five frames. A faint edge counts amid her surroundings only near where she was lost (2 radii)
 // or ahead of her walk.
 TEST(Tracker, AFaintEdgeFarFromWhereSheWasLostDoesNotTakeHerBack) {
-    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
-    cfg.seed = 63;
-    cfg.width = 1920;
-    cfg.height = 1080;
+    const synth::HiveConfig cfg = full_hd(synth::HivePreset::Occluded, 63);
     Tracker fusion;
     int hidden_lost = 0;
     ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 262, 296, 311, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
@@ -1376,10 +1379,7 @@ TEST(Tracker, ALarvaFollowedWhileTheQueenWasHiddenGivesWayToHer) {
 // is found in the first frame of the shot (she was found two frames late, 659 px carried over
 // each, before).
 TEST(Tracker, AfterLookAlikesMovedTheThresholdTheQueensOwnLevelIsTried) {
-    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::FalsePos);
-    cfg.seed = 33;
-    cfg.width = 1920;
-    cfg.height = 1080;
+    const synth::HiveConfig cfg = full_hd(synth::HivePreset::FalsePos, 33);
     synth::HiveSequence hive(cfg);
     Tracker fusion;
     int detected_before = 0, false_reports = 0, found_again = -1;
