@@ -116,6 +116,7 @@ struct Scanner {
     std::vector<Run> stack;
     std::vector<Detection> found;
     std::vector<std::array<double, 2>> edge_points;  // scratch of the ring split
+    std::vector<std::array<double, 2>> seen_rim;     // its edge points before the first fit dropped any
     detail::DarkSegments segments;                   // of a full-frame pass (scan_frame)
     // While scan_frame examines a segment: the segment, and for the ring split, each of its
     // runs' index in `segments` beside their copies in `runs`.
@@ -576,10 +577,55 @@ struct Scanner {
         return true;
     }
 
+    // Circle through edge points (the Kasa fit, x^2 + y^2 + D x + E y + F = 0 by least squares,
+    // in the same scaled frame as fit_ellipse); false unless it has a radius.
+    static bool fit_circle(const std::vector<std::array<double, 2>>& pts, double cx, double cy, double scale,
+                           Ellipse& e) {
+        if (pts.size() < 3) return false;
+        Eigen::Matrix3d n = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d r = Eigen::Vector3d::Zero();
+        for (const auto& q : pts) {
+            const double x = (q[0] - cx) / scale, y = (q[1] - cy) / scale;
+            const Eigen::Vector3d row(x, y, 1.0);
+            n += row * row.transpose();
+            r -= row * (x * x + y * y);
+        }
+        const Eigen::Vector3d k = n.ldlt().solve(r);
+        const double xc = -0.5 * k(0), yc = -0.5 * k(1), rr = xc * xc + yc * yc - k(2);
+        if (!k.allFinite() || !(rr > 0)) return false;
+        e.x = cx + scale * xc;
+        e.y = cy + scale * yc;
+        e.a = e.b = scale * std::sqrt(rr);
+        e.axis_angle = 0;
+        return true;
+    }
+
+    // The widest turn around (cx, cy) with no edge point, radians.
+    static double widest_gap(const std::vector<std::array<double, 2>>& pts, double cx, double cy) {
+        std::array<double, kMaxEdgePoints> t{};
+        const std::size_t n = std::min(pts.size(), t.size());
+        for (std::size_t i = 0; i < n; ++i) t[i] = std::atan2(pts[i][1] - cy, pts[i][0] - cx);
+        std::sort(t.begin(), t.begin() + n);
+        double gap = n ? t[0] + 2 * M_PI - t[n - 1] : 2 * M_PI;
+        for (std::size_t i = 1; i < n; ++i) gap = std::max(gap, t[i] - t[i - 1]);
+        return gap;
+    }
+
+    // The outer edge of a split ring. Seen only part of the way round, a conic fit is ill-posed:
+    // on an arc of half a turn the ellipse's long axis runs off along the hidden side (1.2-1.6
+    // times the radius on unseen `falsepos` seed 61, a worker over the left of the marker). A
+    // marker seen about face-on is close to a circle, so such a rim is tried as one too
+    // (`AMarkerHalfUnderAWorkerIsSplitAsACircle`).
+    static bool fit_rim(const std::vector<std::array<double, 2>>& pts, double cx, double cy, double scale,
+                        bool as_circle, Ellipse& e) {
+        return as_circle ? fit_circle(pts, cx, cy, scale, e) : fit_ellipse(pts, cx, cy, scale, e);
+    }
+
     // The ring of the centre `hole`: the dark pixels inside the outer edge, which is found on
     // rays from the centre where they leave the ring into the paper; rays that run on into the
     // dark neighbour find no edge, and the ellipse through the others bounds the ring.
     static constexpr int kRays = 32;
+    static constexpr std::size_t kMaxEdgePoints = kRays;  // one per ray at most
 
     // The rays' directions, computed once (every hole of every pass casts them).
     static const std::array<std::array<double, 2>, kRays>& ray_dirs() {
@@ -639,8 +685,24 @@ struct Scanner {
         }
         stats.pixels_classified += samples;
         if (static_cast<int>(edge_points.size()) < kRays / 2) return false;
+        // A rim seen only part of the way round is fitted as an ellipse first, and as a circle
+        // when that fails with more than a quarter turn hidden in one piece (fit_circle()).
+        seen_rim = edge_points;
+        if (try_rim(img, any, hole, thr, cx, cy, r0, false, out)) return true;
+        if (widest_gap(seen_rim, cx, cy) <= 0.5 * M_PI) return false;
+        edge_points = seen_rim;
+        if (!try_rim(img, any, hole, thr, cx, cy, r0, true, out)) return false;
+        ++stats.circle_rims;
+        return true;
+    }
+
+    // The marker of centre `hole` with its outer edge fitted on edge_points (as a circle or an
+    // ellipse), through the checks; edge_points keeps the points near the fit.
+    template <class Pixel>
+    bool try_rim(const ImageViewT<Pixel>& img, const ImageView& any, const Fill<Pixel>& hole, int thr, double cx,
+                 double cy, double r0, bool as_circle, Detection& out) {
         Ellipse e;
-        if (!fit_ellipse(edge_points, cx, cy, r0, e)) return false;
+        if (!fit_rim(edge_points, cx, cy, r0, as_circle, e)) return false;
         // Once more without the points off the first fit by more than a pixel (the shade of the
         // neighbour can end inside the paper).
         const double c = std::cos(e.axis_angle), s = std::sin(e.axis_angle);
@@ -652,7 +714,7 @@ struct Scanner {
             if (std::abs(rho - 1.0) * std::hypot(dx, dy) / std::max(rho, 1e-9) <= 1.0) edge_points[kept++] = q;
         }
         edge_points.resize(kept);
-        if (static_cast<int>(kept) < kRays / 2 || !fit_ellipse(edge_points, cx, cy, r0, e)) return false;
+        if (static_cast<int>(kept) < kRays / 2 || !fit_rim(edge_points, cx, cy, r0, as_circle, e)) return false;
         if (!(e.a < 1.5 * r0 && e.b > 0.5)) return false;
         if (p.max_radius > 0 && e.a > p.max_radius + 1) return false;  // as examine()'s size test
 
@@ -1400,6 +1462,7 @@ DetectorStats& DetectorStats::operator+=(const DetectorStats& o) {
     split_rings += o.split_rings;
     partly_covered += o.partly_covered;
     visible_code += o.visible_code;
+    circle_rims += o.circle_rims;
     return *this;
 }
 

@@ -148,6 +148,11 @@ struct Slot {
     double gone_vx = 0, gone_vy = 0;  // its velocity when it was lost (trail.velocity()) ...
     double gone_speed_error = 0;      // ... and that velocity's standard error
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
+    // A code read only where a cover leaves the rim, beyond the motion gate, waiting for the
+    // next frame to read there again (Impl::seen_twice()): where it was, and in which frame.
+    bool seen_jump = false;
+    double seen_jump_x = 0, seen_jump_y = 0;
+    std::uint64_t seen_jump_frame = 0;
 };
 
 }  // namespace
@@ -446,6 +451,31 @@ struct Tracker::Impl {
         return best;
     }
 
+    // Whether a jump to detection d may happen in this frame. A code read only where a cover
+    // leaves the rim (Detection::code_read_where_seen) is the weakest reading that may move a
+    // track across the frame: after a cut to a shot without the queen, a ring of debris in a
+    // dark cell, the cell's wall fitted as its rim, read so once (print 0.90, code annulus
+    // 0.92, rim 0.66) and was held for 62 frames (`falsepos` seed 38). Unless its code annulus
+    // and the sticker's edge read clearly (the queen after cuts: annulus 0.96 and 0.99, rim 1.14
+    // and 0.93; the look-alike in 13 readings at most 0.92 and 0.66), it must read again at that
+    // place in the next frame, so or whole. Each frame waited costs a frame carried over from
+    // the last shot.
+    bool seen_twice(Slot& s, const Detection& d) const {
+        if (!d.code_read_where_seen || (d.teeth_appearance >= kSeenClearTeeth && d.rim_step >= kSeenClearRim)) {
+            s.seen_jump = false;
+            return true;
+        }
+        const bool again = s.seen_jump && s.seen_jump_frame + 1 == frame &&
+                           std::hypot(d.x - s.seen_jump_x, d.y - s.seen_jump_y) <= kSeenAgainRadii * d.radius();
+        s.seen_jump = !again;
+        s.seen_jump_x = d.x;
+        s.seen_jump_y = d.y;
+        s.seen_jump_frame = frame;
+        return again;
+    }
+    static constexpr double kSeenAgainRadii = 0.5;
+    static constexpr double kSeenClearTeeth = 0.95, kSeenClearRim = 0.8;
+
     // The kernel's score at the slot's predicted position (NaN when it cannot tell).
     double kernel_score(Slot& s, const ImageView& img) const {
         if (!s.edge.initialised()) return NAN;
@@ -569,7 +599,7 @@ struct Tracker::Impl {
                 const bool jump = (p.method == Method::WhyCode || s.r.frames_since_detection >= kTeleportFrames ||
                                    !(kernel_score(s, img) >= kHoldScore)) &&
                                   !look_alike_while_she_stays(s, img, dets[static_cast<std::size_t>(far)]);
-                if (jump) {
+                if (jump && seen_twice(s, dets[static_cast<std::size_t>(far)])) {
                     used[static_cast<std::size_t>(far)] = 1;
                     accept_detection(s, static_cast<int>(si), dets[static_cast<std::size_t>(far)], img, true);
                     continue;

@@ -465,7 +465,7 @@ TEST(Detector, ARingTouchingADarkNeighbourIsSplitFromIt) {
 // followed is read where the rim shows (read_visible_code): without that, two of the sixteen
 // sides are found.
 TEST(Detector, AMarkerWithPartOfItsCentreCoveredIsFoundFromWhatShows) {
-    int found = 0, found_whole_code = 0;
+    int found = 0, found_whole_code = 0, found_plain = 0;
     for (int side = 0; side < 16; ++side) {
         SCOPED_TRACE("worker at " + std::to_string(22.5 * side + 10) + " degrees");
         Canvas c(180, 180, 150);
@@ -488,7 +488,12 @@ TEST(Detector, AMarkerWithPartOfItsCentreCoveredIsFoundFromWhatShows) {
         DetectorParams p;
         p.accept_partly_covered = false;
         CircleDetector whole(p);
-        if (!whole.detect(img.view()).empty()) continue;  // she leaves enough of the centre
+        const std::vector<Detection> plain = whole.detect(img.view());
+        if (!plain.empty()) {  // she leaves enough of the centre: the rim is fitted as a circle
+            ++found_plain;
+            EXPECT_LT(std::hypot(plain[0].x - pose.x, plain[0].y - pose.y), 1.0);
+            continue;
+        }
 
         // The code is read where the rim shows only for a marker the caller follows: its last
         // place and size, as a tracker gives them.
@@ -521,9 +526,63 @@ TEST(Detector, AMarkerWithPartOfItsCentreCoveredIsFoundFromWhatShows) {
         EXPECT_GE(rays, 16);
         EXPECT_LE(rays, 24) << "her side is not seen";
     }
-    std::printf("found from %d of 16 sides, %d with the whole code read\n", found, found_whole_code);
-    EXPECT_EQ(found_whole_code, 2);
+    std::printf("found from %d of 16 sides, %d more by the plain tests, %d with the whole code read\n", found,
+                found_plain, found_whole_code);
+    // Where the whole code shows, the ring split as a circle passes the plain tests: 6 sides,
+    // 4 before the circle fit (2 more were then found with the whole code read).
+    EXPECT_EQ(found_plain, 6);
+    EXPECT_EQ(found_whole_code, 0);
     EXPECT_GE(found, 8);
+}
+
+// Unseen `falsepos` seed 61: after a cut the queen's body and a worker covered the left half of
+// her marker and a little of its white centre for 19 frames. The rays from the centre reach the
+// paper on the right half only, and an ellipse through that arc ran its long axis out along the
+// hidden side (1.2-1.6 times the radius); the same points as a circle give her marker. A clean
+// worker's edge lets the ellipse find it more often than that sequence's did.
+TEST(Detector, AMarkerHalfUnderAWorkerIsSplitAsACircle) {
+    int found = 0, as_circle = 0;
+    for (int side = 0; side < 8; ++side) {
+        SCOPED_TRACE("worker at " + std::to_string(45 * side + 20) + " degrees");
+        Canvas c(180, 180, 150);
+        MarkerPose pose;
+        pose.x = 90.4;
+        pose.y = 89.7;
+        pose.radius = 11;
+        pose.angle = 0.4 + side;
+        for (int y = 0; y < c.height; ++y)  // the queen's thorax, darker than the sticker's paper
+            for (int x = 0; x < c.width; ++x)
+                if (std::hypot(x - pose.x, y - pose.y) < 2.2 * pose.radius) c.at(x, y) = 80;
+        draw_marker(c, pose, MarkerLook{}, 5);
+        // A broad worker whose front crosses the white centre 0.2 radii from the middle hides
+        // about half of the rim.
+        const double t = (45 * side + 20) * M_PI / 180;
+        whycomb::test::draw_bee(c, pose.x + 2.0 * pose.radius * std::cos(t), pose.y + 2.0 * pose.radius * std::sin(t),
+                                3.6 * pose.radius, 5.0 * pose.radius, t);
+        gaussian_blur(c, 0.8);
+        const Image8 img = to_image8(c);
+
+        SearchHint followed;  // the tracker's lost marker: its size, from another shot
+        followed.x = 20;
+        followed.y = 160;
+        followed.radius = pose.radius;
+        CircleDetector det;
+        const std::vector<Detection> d = det.detect(img.view(), {followed});
+        ASSERT_LE(d.size(), 1u);
+        if (d.empty()) continue;
+        ++found;
+        EXPECT_EQ(det.stats().split_rings, 1);
+        as_circle += det.stats().circle_rims;
+        EXPECT_LT(std::hypot(d[0].x - pose.x, d[0].y - pose.y), 1.0);
+        EXPECT_NEAR(d[0].outer.a, pose.radius, 1.0);
+        EXPECT_EQ(d[0].id, 1);
+        const int rays = __builtin_popcount(d[0].visible_rays);
+        std::printf("side %d: %d rays, error %.2f px, radius %.2f, rim as a circle %d\n", side, rays,
+                    std::hypot(d[0].x - pose.x, d[0].y - pose.y), d[0].outer.a, int(det.stats().circle_rims));
+    }
+    std::printf("found from %d of 8 sides, %d with the rim fitted as a circle\n", found, as_circle);
+    EXPECT_EQ(found, 8);
+    EXPECT_GE(as_circle, 3);  // the ellipse alone finds it from 6 sides
 }
 
 namespace {

@@ -46,6 +46,7 @@ struct DetectorStats {
     std::int64_t split_rings = 0;        // of those, rings split from a touching dark neighbour
     std::int64_t partly_covered = 0;     // of those, with part of the centre covered too
     std::int64_t visible_code = 0;       // of those, with the code read only where the rim shows
+    std::int64_t circle_rims = 0;        // split rings whose rim, seen part of the way round, was fitted as a circle
     void clear() { *this = DetectorStats{}; }
     DetectorStats& operator+=(const DetectorStats& o);
 };
