@@ -464,26 +464,32 @@ TEST(Detector, ARingTouchingADarkNeighbourIsSplitFromIt) {
 // Where she also hides teeth that the whole code's reading needs, the code of the marker
 // followed is read where the rim shows (read_visible_code): without that, two of the sixteen
 // sides are found.
+// A marker on a queen's thorax, darker than the sticker's paper, with a worker over part of it:
+// her centre 2 radii out along `heading` (radians), `length` by `width` radii.
+static Image8 marker_under_worker(const MarkerPose& pose, double heading, double length, double width) {
+    Canvas c(180, 180, 150);
+    for (int y = 0; y < c.height; ++y)
+        for (int x = 0; x < c.width; ++x)
+            if (std::hypot(x - pose.x, y - pose.y) < 2.2 * pose.radius) c.at(x, y) = 80;
+    draw_marker(c, pose, MarkerLook{}, 5);
+    whycomb::test::draw_bee(c, pose.x + 2.0 * pose.radius * std::cos(heading),
+                            pose.y + 2.0 * pose.radius * std::sin(heading), length * pose.radius,
+                            width * pose.radius, heading);
+    gaussian_blur(c, 0.8);
+    return to_image8(c);
+}
+
 TEST(Detector, AMarkerWithPartOfItsCentreCoveredIsFoundFromWhatShows) {
     int found = 0, found_whole_code = 0, found_plain = 0;
     for (int side = 0; side < 16; ++side) {
         SCOPED_TRACE("worker at " + std::to_string(22.5 * side + 10) + " degrees");
-        Canvas c(180, 180, 150);
         MarkerPose pose;
         pose.x = 90.3;
         pose.y = 89.6;
         pose.radius = 11;
         pose.angle = 0.4;
-        for (int y = 0; y < c.height; ++y)  // the queen's thorax, darker than the sticker's paper
-            for (int x = 0; x < c.width; ++x)
-                if (std::hypot(x - pose.x, y - pose.y) < 2.2 * pose.radius) c.at(x, y) = 80;
-        draw_marker(c, pose, MarkerLook{}, 5);
         // Her body's edge crosses the white centre 0.15 radii from the middle.
-        const double t = (22.5 * side + 10) * M_PI / 180;
-        whycomb::test::draw_bee(c, pose.x + 2.0 * pose.radius * std::cos(t), pose.y + 2.0 * pose.radius * std::sin(t),
-                                3.7 * pose.radius, 3.0 * pose.radius, t);
-        gaussian_blur(c, 0.8);
-        const Image8 img = to_image8(c);
+        const Image8 img = marker_under_worker(pose, (22.5 * side + 10) * M_PI / 180, 3.7, 3.0);
 
         DetectorParams p;
         p.accept_partly_covered = false;
@@ -544,23 +550,14 @@ TEST(Detector, AMarkerHalfUnderAWorkerIsSplitAsACircle) {
     int found = 0, as_circle = 0;
     for (int side = 0; side < 8; ++side) {
         SCOPED_TRACE("worker at " + std::to_string(45 * side + 20) + " degrees");
-        Canvas c(180, 180, 150);
         MarkerPose pose;
         pose.x = 90.4;
         pose.y = 89.7;
         pose.radius = 11;
         pose.angle = 0.4 + side;
-        for (int y = 0; y < c.height; ++y)  // the queen's thorax, darker than the sticker's paper
-            for (int x = 0; x < c.width; ++x)
-                if (std::hypot(x - pose.x, y - pose.y) < 2.2 * pose.radius) c.at(x, y) = 80;
-        draw_marker(c, pose, MarkerLook{}, 5);
         // A broad worker whose front crosses the white centre 0.2 radii from the middle hides
         // about half of the rim.
-        const double t = (45 * side + 20) * M_PI / 180;
-        whycomb::test::draw_bee(c, pose.x + 2.0 * pose.radius * std::cos(t), pose.y + 2.0 * pose.radius * std::sin(t),
-                                3.6 * pose.radius, 5.0 * pose.radius, t);
-        gaussian_blur(c, 0.8);
-        const Image8 img = to_image8(c);
+        const Image8 img = marker_under_worker(pose, (45 * side + 20) * M_PI / 180, 3.6, 5.0);
 
         SearchHint followed;  // the tracker's lost marker: its size, from another shot
         followed.x = 20;
