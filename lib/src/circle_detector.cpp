@@ -687,9 +687,10 @@ struct Scanner {
         if (static_cast<int>(edge_points.size()) < kRays / 2) return false;
         // A rim seen only part of the way round is fitted as an ellipse first, and as a circle
         // when that fails with more than a quarter turn hidden in one piece (fit_circle()).
-        seen_rim = edge_points;
+        const bool may_be_circle = widest_gap(edge_points, cx, cy) > 0.5 * M_PI;
+        if (may_be_circle) seen_rim = edge_points;  // the ellipse's refit drops some
         if (try_rim(img, any, hole, thr, cx, cy, r0, false, out)) return true;
-        if (widest_gap(seen_rim, cx, cy) <= 0.5 * M_PI) return false;
+        if (!may_be_circle) return false;
         edge_points = seen_rim;
         if (!try_rim(img, any, hole, thr, cx, cy, r0, true, out)) return false;
         ++stats.circle_rims;

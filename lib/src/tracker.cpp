@@ -149,8 +149,8 @@ struct Slot {
     double gone_speed_error = 0;      // ... and that velocity's standard error
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
     // A code read only where a cover leaves the rim, beyond the motion gate, waiting for the
-    // next frame to read there again (Impl::seen_twice()): where it was, and in which frame.
-    bool seen_jump = false;
+    // next frame to read there again (Impl::seen_twice()): where it was, and in which frame
+    // (0: none waits; frames count from 1 while one is processed).
     double seen_jump_x = 0, seen_jump_y = 0;
     std::uint64_t seen_jump_frame = 0;
 };
@@ -462,15 +462,14 @@ struct Tracker::Impl {
     // the last shot.
     bool seen_twice(Slot& s, const Detection& d) const {
         if (!d.code_read_where_seen || (d.teeth_appearance >= kSeenClearTeeth && d.rim_step >= kSeenClearRim)) {
-            s.seen_jump = false;
+            s.seen_jump_frame = 0;
             return true;
         }
-        const bool again = s.seen_jump && s.seen_jump_frame + 1 == frame &&
+        const bool again = s.seen_jump_frame != 0 && s.seen_jump_frame + 1 == frame &&
                            std::hypot(d.x - s.seen_jump_x, d.y - s.seen_jump_y) <= kSeenAgainRadii * d.radius();
-        s.seen_jump = !again;
         s.seen_jump_x = d.x;
         s.seen_jump_y = d.y;
-        s.seen_jump_frame = frame;
+        s.seen_jump_frame = again ? 0 : frame;
         return again;
     }
     static constexpr double kSeenAgainRadii = 0.5;

@@ -458,12 +458,6 @@ TEST(Detector, ARingTouchingADarkNeighbourIsSplitFromIt) {
     }
 }
 
-// A worker over one side of the marker that also covers part of its white centre (4000x3000
-// seed 7, frame 14): the ring and centre tests count her in, so the marker is verified from the
-// outer edge on the rays that reach the paper, the code, and the print where its rim is seen.
-// Where she also hides teeth that the whole code's reading needs, the code of the marker
-// followed is read where the rim shows (read_visible_code): without that, two of the sixteen
-// sides are found.
 // A marker on a queen's thorax, darker than the sticker's paper, with a worker over part of it:
 // her centre 2 radii out along `heading` (radians), `length` by `width` radii.
 static Image8 marker_under_worker(const MarkerPose& pose, double heading, double length, double width) {
@@ -479,6 +473,12 @@ static Image8 marker_under_worker(const MarkerPose& pose, double heading, double
     return to_image8(c);
 }
 
+// A worker over one side of the marker that also covers part of its white centre (4000x3000
+// seed 7, frame 14): the ring and centre tests count her in, so the marker is verified from the
+// outer edge on the rays that reach the paper, the code, and the print where its rim is seen.
+// Where she also hides teeth that the whole code's reading needs, the code of the marker
+// followed is read where the rim shows (read_visible_code): without that, none of the sides
+// the plain tests miss is found (the two whose whole code shows pass them as circles).
 TEST(Detector, AMarkerWithPartOfItsCentreCoveredIsFoundFromWhatShows) {
     int found = 0, found_whole_code = 0, found_plain = 0;
     for (int side = 0; side < 16; ++side) {
