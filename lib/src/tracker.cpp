@@ -671,8 +671,14 @@ struct Tracker::Impl {
     // when one is set, and a code read whole. A code read only where a cover leaves the rim
     // (Detection::code_read_where_seen) names a followed marker whose ID and size are known; on
     // its own, a look-alike 2.3 times her size read that way in a marker-free hive before the
-    // detector kept such readings to followed sizes (docs/method.md).
+    // detector kept such readings to followed sizes (docs/method.md). The fusion also starts
+    // only on a marker seen whole: the checks that tell a marker from a look-alike by its shape
+    // (area ratio, circularity, centre offset, code residual) need all of it. Before the queen
+    // first showed, a comb cell with a pale disc, twice her size and half under a worker, read
+    // her code whole (print 0.91, code annulus 0.96) and was followed for 4 frames (`falsepos`
+    // seed 67); each of 46 other sequences started on her seen whole.
     bool may_start(std::size_t k) const {
+        if (p.method == Method::WhyComb && dets[k].partly_covered()) return false;
         return !(p.target_id > 0 && dets[k].id != p.target_id) && !dets[k].code_read_where_seen;
     }
 

@@ -663,6 +663,35 @@ TEST(Tracker, ACodeReadOnlyWhereTheRimShowsMustReadAgainToMoveATrack) {
     EXPECT_EQ(false_reports, 0) << "a look-alike read once took the track";
 }
 
+// `falsepos` seed 67 begins without the queen; she first shows in frame 45. In frame 41 a comb
+// cell with a pale disc, twice her size and half under a worker, was split from the worker and
+// read her code whole, and a track started on it. A track starts only on a marker seen whole,
+// since the shape checks that tell a marker from such a look-alike need all of it.
+TEST(Tracker, ALookAlikeSeenInPartDoesNotStartATrack) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::FalsePos);
+    cfg.seed = 67;
+    synth::HiveSequence hive(cfg);
+    Tracker fusion;
+    int marker_free = 0, false_reports = 0, first_report = -1;
+    for (int f = 38; f <= 47; ++f) {
+        synth::FrameTruth truth;
+        const Image8 img = hive.render(f, &truth);
+        const FrameResult r = fusion.process(img.view());
+        const bool reported = !r.markers.empty() && r.markers[0].state != TrackState::Lost;
+        if (!truth.marker_present) {
+            ++marker_free;
+            if (reported) ++false_reports;
+            continue;
+        }
+        if (!reported) continue;
+        if (first_report < 0) first_report = f;
+        EXPECT_LT(std::hypot(r.markers[0].x - truth.x, r.markers[0].y - truth.y), 1.0) << "frame " << f;
+    }
+    EXPECT_EQ(marker_free, 7) << "the sequence must begin without her for this test to mean anything";
+    EXPECT_EQ(false_reports, 0) << "a track started on the look-alike";
+    EXPECT_EQ(first_report, 45) << "she is found when she first shows";
+}
+
 // `falsepos` seed 37 cuts in frame 428 to a shot where the queen is 336 px away under a leaving
 // worker. In frame 430, 39 % of her marker shows: the ring split fits her edge within 0.3 px,
 // but the worker covers the teeth that the whole code's reading needs. Read where her rim shows
