@@ -451,17 +451,19 @@ struct Tracker::Impl {
         return best;
     }
 
-    // Whether a jump to detection d may happen in this frame. A code read only where a cover
-    // leaves the rim (Detection::code_read_where_seen) is the weakest reading that may move a
-    // track across the frame: after a cut to a shot without the queen, a ring of debris in a
-    // dark cell, the cell's wall fitted as its rim, read so once (print 0.90, code annulus
-    // 0.92, rim 0.66) and was held for 62 frames (`falsepos` seed 38). Unless its code annulus
+    // Whether a jump to detection d may happen in this frame. A marker seen only in part
+    // (Detection::partly_covered()) is the weakest reading that may move a track across the
+    // frame: after a cut to a shot without the queen, a ring of debris in a dark cell, the cell's
+    // wall fitted as its rim, read her code where that rim showed (print 0.90, code annulus 0.92,
+    // rim 0.66) and was held for 62 frames (`falsepos` seed 38); and the cover itself can read as
+    // teeth: a larva half under a bee's abdomen read the 2-bit code whole (print 0.93, rim 0.64)
+    // and took a lost track 1540 px away (2592x1944 `occluded` seed 25). Unless its code annulus
     // and the sticker's edge read clearly (the queen after cuts: annulus 0.96 and 0.99, rim 1.14
-    // and 0.93; the look-alike in 13 readings at most 0.92 and 0.66), it must read again at that
-    // place in the next frame, so or whole. Each frame waited costs a frame carried over from
-    // the last shot.
+    // and 0.93; the seed 38 look-alike in 13 readings at most 0.92 and 0.66), it must read again
+    // at that place in the next frame, so or whole. Each frame waited costs a frame carried over
+    // from the last shot.
     bool seen_twice(Slot& s, const Detection& d) const {
-        if (!d.code_read_where_seen || (d.teeth_appearance >= kSeenClearTeeth && d.rim_step >= kSeenClearRim)) {
+        if (!d.partly_covered() || (d.teeth_appearance >= kSeenClearTeeth && d.rim_step >= kSeenClearRim)) {
             s.seen_jump_frame = 0;
             return true;
         }

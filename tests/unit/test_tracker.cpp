@@ -663,6 +663,31 @@ TEST(Tracker, ACodeReadOnlyWhereTheRimShowsMustReadAgainToMoveATrack) {
     EXPECT_EQ(false_reports, 0) << "a look-alike read once took the track";
 }
 
+// 2592x1944 `occluded` seed 25: the queen walks off wholly hidden and is `lost` from frame 363.
+// In frame 387, 1540 px away, a larva in its cell with a bee's abdomen over half of it was split
+// from the bee and fitted as a circle, and the cover read as the teeth of her 2-bit code (code
+// read whole, print 0.93, rim 0.64): it took the lost track, held there for the 13 frames left.
+// A marker seen only in part moves a track across the frame at once only where it reads
+// clearly; else it must read again in the next frame.
+TEST(Tracker, ALookAlikeSeenInPartMustReadAgainToMoveALostTrack) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 25;
+    cfg.width = 2592;
+    cfg.height = 1944;
+    Tracker fusion;
+    int lost = 0, far_reports = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 326, 330, 392, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        ASSERT_TRUE(truth.marker_present);
+        if (m.state == TrackState::Lost) {
+            ++lost;
+            return;
+        }
+        if (std::hypot(m.x - truth.x, m.y - truth.y) > 7.0) ++far_reports;
+    }));
+    EXPECT_GE(lost, 20) << "she must be lost before frame 387 for this test to mean anything";
+    EXPECT_EQ(far_reports, 0) << "a look-alike seen in part took the lost track";
+}
+
 // `falsepos` seed 67 begins without the queen; she first shows in frame 45. In frame 41 a comb
 // cell with a pale disc, twice her size and half under a worker, was split from the worker and
 // read her code whole, and a track started on it. A track starts only on a marker seen whole,
