@@ -562,10 +562,6 @@ TEST(Tracker, ARestingQueenIsHeldWhileAWorkerHurriesAcrossHer) {
 
 namespace {
 
-// Frames first..last of a rendered hive sequence through `tracker`; from frame `checked_from`
-// on, when the tracker has found the queen anew in the whole frame, `check(frame, truth,
-// marker)` for each. (The bees are simulated from the sequence's start; only frames from
-// `first` on are rendered.)
 // A preset's sequence of this seed at 1920x1080.
 synth::HiveConfig full_hd(synth::HivePreset preset, std::uint32_t seed) {
     synth::HiveConfig cfg = synth::preset_config(preset);
@@ -575,17 +571,32 @@ synth::HiveConfig full_hd(synth::HivePreset preset, std::uint32_t seed) {
     return cfg;
 }
 
-void replay_hive(const synth::HiveConfig& cfg, Tracker& tracker, int first, int checked_from, int last,
-                 const std::function<void(int, const synth::FrameTruth&, const MarkerResult&)>& check) {
+// Frames first..last of a rendered hive sequence through `tracker`, and `each(frame, truth,
+// result)` for each. (The bees are simulated from the sequence's start; only frames from
+// `first` on are rendered.)
+void replay_frames(const synth::HiveConfig& cfg, Tracker& tracker, int first, int last,
+                   const std::function<void(int, const synth::FrameTruth&, const FrameResult&)>& each) {
     synth::HiveSequence hive(cfg);
     for (int f = first; f <= last; ++f) {
         synth::FrameTruth truth;
         const Image8 img = hive.render(f, &truth);
-        const FrameResult r = tracker.process(img.view());
-        if (f < checked_from) continue;
+        each(f, truth, tracker.process(img.view()));
+        if (::testing::Test::HasFatalFailure()) return;
+    }
+}
+
+// Whether a frame's result reports its (first) marker.
+bool reports(const FrameResult& r) { return !r.markers.empty() && r.markers[0].state != TrackState::Lost; }
+
+// replay_frames(), and from frame `checked_from` on, when the tracker has found the queen anew in
+// the whole frame, `check(frame, truth, marker)` for each.
+void replay_hive(const synth::HiveConfig& cfg, Tracker& tracker, int first, int checked_from, int last,
+                 const std::function<void(int, const synth::FrameTruth&, const MarkerResult&)>& check) {
+    replay_frames(cfg, tracker, first, last, [&](int f, const synth::FrameTruth& truth, const FrameResult& r) {
+        if (f < checked_from) return;
         ASSERT_EQ(r.markers.size(), 1u) << "frame " << f;
         check(f, truth, r.markers[0]);
-    }
+    });
 }
 
 }  // namespace
@@ -676,7 +687,7 @@ TEST(Tracker, ALookAlikeSeenInPartMustReadAgainToMoveALostTrack) {
     cfg.height = 1944;
     Tracker fusion;
     int lost = 0, far_reports = 0;
-    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 326, 330, 392, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 326, 330, 392, [&](int, const synth::FrameTruth& truth, const MarkerResult& m) {
         ASSERT_TRUE(truth.marker_present);
         if (m.state == TrackState::Lost) {
             ++lost;
@@ -695,23 +706,18 @@ TEST(Tracker, ALookAlikeSeenInPartMustReadAgainToMoveALostTrack) {
 TEST(Tracker, ALookAlikeSeenInPartDoesNotStartATrack) {
     synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::FalsePos);
     cfg.seed = 67;
-    synth::HiveSequence hive(cfg);
     Tracker fusion;
     int marker_free = 0, false_reports = 0, first_report = -1;
-    for (int f = 38; f <= 47; ++f) {
-        synth::FrameTruth truth;
-        const Image8 img = hive.render(f, &truth);
-        const FrameResult r = fusion.process(img.view());
-        const bool reported = !r.markers.empty() && r.markers[0].state != TrackState::Lost;
+    replay_frames(cfg, fusion, 38, 47, [&](int f, const synth::FrameTruth& truth, const FrameResult& r) {
         if (!truth.marker_present) {
             ++marker_free;
-            if (reported) ++false_reports;
-            continue;
+            false_reports += reports(r);
+            return;
         }
-        if (!reported) continue;
+        if (!reports(r)) return;
         if (first_report < 0) first_report = f;
         EXPECT_LT(std::hypot(r.markers[0].x - truth.x, r.markers[0].y - truth.y), 1.0) << "frame " << f;
-    }
+    });
     EXPECT_EQ(marker_free, 7) << "the sequence must begin without her for this test to mean anything";
     EXPECT_EQ(false_reports, 0) << "a track started on the look-alike";
     EXPECT_EQ(first_report, 45) << "she is found when she first shows";
@@ -1461,26 +1467,21 @@ TEST(Tracker, ALarvaFollowedWhileTheQueenWasHiddenGivesWayToHer) {
 // each, before).
 TEST(Tracker, AfterLookAlikesMovedTheThresholdTheQueensOwnLevelIsTried) {
     const synth::HiveConfig cfg = full_hd(synth::HivePreset::FalsePos, 33);
-    synth::HiveSequence hive(cfg);
     Tracker fusion;
     int detected_before = 0, false_reports = 0, found_again = -1;
-    for (int f = 75; f <= 133; ++f) {
-        synth::FrameTruth truth;
-        const Image8 img = hive.render(f, &truth);
-        const FrameResult r = fusion.process(img.view());
-        const bool reported = !r.markers.empty() && r.markers[0].state != TrackState::Lost;
+    replay_frames(cfg, fusion, 75, 133, [&](int f, const synth::FrameTruth& truth, const FrameResult& r) {
         if (f < 100) {
-            detected_before += reported && r.markers[0].state == TrackState::Detected;
-            continue;
+            detected_before += reports(r) && r.markers[0].state == TrackState::Detected;
+            return;
         }
         if (!truth.marker_present) {
-            false_reports += reported;
-            continue;
+            false_reports += reports(r);
+            return;
         }
-        if (!reported || found_again >= 0) continue;
+        if (!reports(r) || found_again >= 0) return;
         found_again = f;
         EXPECT_LT(std::hypot(r.markers[0].x - truth.x, r.markers[0].y - truth.y), 2.0);
-    }
+    });
     EXPECT_GE(detected_before, 5) << "the queen must be followed before the shot without her";
     EXPECT_EQ(false_reports, 0);
     EXPECT_EQ(found_again, 132) << "she is in plain view from the cut back to her on";
