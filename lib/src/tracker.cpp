@@ -463,7 +463,7 @@ struct Tracker::Impl {
     // at that place in the next frame, so or whole. Each frame waited costs a frame carried over
     // from the last shot.
     bool seen_twice(Slot& s, const Detection& d) const {
-        if (!d.partly_covered() || (d.teeth_appearance >= kSeenClearTeeth && d.rim_step >= kSeenClearRim)) {
+        if (!d.partly_covered() || reads_clearly(d)) {
             s.seen_jump_frame = 0;
             return true;
         }
@@ -473,6 +473,10 @@ struct Tracker::Impl {
         s.seen_jump_y = d.y;
         s.seen_jump_frame = again ? 0 : frame;
         return again;
+    }
+    // Whether a marker seen in part reads as clearly as the queen did after cuts (seen_twice()).
+    static bool reads_clearly(const Detection& d) {
+        return d.teeth_appearance >= kSeenClearTeeth && d.rim_step >= kSeenClearRim;
     }
     static constexpr double kSeenAgainRadii = 0.5;
     static constexpr double kSeenClearTeeth = 0.95, kSeenClearRim = 0.8;
@@ -674,13 +678,14 @@ struct Tracker::Impl {
     // (Detection::code_read_where_seen) names a followed marker whose ID and size are known; on
     // its own, a look-alike 2.3 times her size read that way in a marker-free hive before the
     // detector kept such readings to followed sizes (docs/method.md). The fusion also starts
-    // only on a marker seen whole: the checks that tell a marker from a look-alike by its shape
-    // (area ratio, circularity, centre offset, code residual) need all of it. Before the queen
-    // first showed, a comb cell with a pale disc, twice her size and half under a worker, read
-    // her code whole (print 0.91, code annulus 0.96) and was followed for 4 frames (`falsepos`
-    // seed 67); each of 46 other sequences started on her seen whole.
+    // on a marker seen only in part only where it reads clearly (reads_clearly()): the checks
+    // that tell a marker from a look-alike by its shape (area ratio, circularity, centre offset,
+    // code residual) need all of it. Before the queen first showed, a comb cell with a pale disc,
+    // twice her size and half under a worker, read her code whole (print 0.91, code annulus
+    // 0.96, rim 0.67) and was followed for 4 frames (`falsepos` seed 67); the queen under a leg
+    // at the start of 4000x3000 `occluded` seed 7 read 0.96 and 1.02.
     bool may_start(std::size_t k) const {
-        if (p.method == Method::WhyComb && dets[k].partly_covered()) return false;
+        if (p.method == Method::WhyComb && dets[k].partly_covered() && !reads_clearly(dets[k])) return false;
         return !(p.target_id > 0 && dets[k].id != p.target_id) && !dets[k].code_read_where_seen;
     }
 

@@ -674,6 +674,26 @@ TEST(Tracker, ACodeReadOnlyWhereTheRimShowsMustReadAgainToMoveATrack) {
     EXPECT_EQ(false_reports, 0) << "a look-alike read once took the track";
 }
 
+// `occluded` seed 14 opens with a leg over 3-4 % of the queen's marker: the ring split finds her
+// seen in part. Reading as clearly as she does after cuts (code annulus and sticker's edge), she
+// starts the track in the first frame; the look-alike of `falsepos` seed 67 (below) reads its
+// rim at 0.67 and does not.
+TEST(Tracker, AQueenSeenInPartWhoReadsClearlyStartsATrack) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 14;
+    Tracker fusion;
+    int first_report = -1;
+    replay_frames(cfg, fusion, 0, 2, [&](int f, const synth::FrameTruth& truth, const FrameResult& r) {
+        if (f == 0) {
+            EXPECT_LT(truth.visible, 0.99) << "a leg must cover part of her marker for this test to mean anything";
+        }
+        if (!reports(r) || first_report >= 0) return;
+        first_report = f;
+        EXPECT_LT(std::hypot(r.markers[0].x - truth.x, r.markers[0].y - truth.y), 1.0);
+    });
+    EXPECT_EQ(first_report, 0);
+}
+
 // 2592x1944 `occluded` seed 25: the queen walks off wholly hidden and is `lost` from frame 363.
 // In frame 387, 1540 px away, a larva in its cell with a bee's abdomen over half of it was split
 // from the bee and fitted as a circle, and the cover read as the teeth of her 2-bit code (code
