@@ -148,7 +148,7 @@ struct Slot {
     double gone_vx = 0, gone_vy = 0;  // its velocity when it was lost (trail.velocity()) ...
     double gone_speed_error = 0;      // ... and that velocity's standard error
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
-    // A code read only where a cover leaves the rim, beyond the motion gate, waiting for the
+    // A marker seen in part beyond the motion gate that did not read clearly, waiting for the
     // next frame to read there again (Impl::seen_twice()): where it was, and in which frame
     // (0: none waits; frames count from 1 while one is processed).
     double seen_jump_x = 0, seen_jump_y = 0;

@@ -721,8 +721,9 @@ TEST(Tracker, ALookAlikeSeenInPartMustReadAgainToMoveALostTrack) {
 
 // `falsepos` seed 67 begins without the queen; she first shows in frame 45. In frame 41 a comb
 // cell with a pale disc, twice her size and half under a worker, was split from the worker and
-// read her code whole, and a track started on it. A track starts only on a marker seen whole,
-// since the shape checks that tell a marker from such a look-alike need all of it.
+// read her code whole, and a track started on it. A marker seen in part starts a track only where
+// it reads clearly (its rim read 0.67), since the shape checks that tell a marker from such a
+// look-alike need all of it.
 TEST(Tracker, ALookAlikeSeenInPartDoesNotStartATrack) {
     synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::FalsePos);
     cfg.seed = 67;
