@@ -882,12 +882,8 @@ struct Tracker::Impl {
         // where she rests rides out such dips while the match stays above the faint bound, and
         // while the patch keeps its brightness: bees shuffling over her leave it where it was,
         // a cut to a shot without her does not (her dark body and court gone, the comb shows).
-        // Past kMaxDipFrames only while her court, seen around her, stands still: a pile that
-        // keeps crowding holds the match at 0.70-0.75 for longer (`occluded` seed 119: six
-        // frames, given up for 43 frames she rested through); where the court moves, a longer
-        // ride let the hold follow its steps 4.6 px off a queen who rested (seed 113).
         const bool dip = body_holds && !body_ok && resting && s.hidden_frames > 0 &&
-                         body.score >= kFaintBodyScore && (s.dipped_frames < kMaxDipFrames || court_stands_still(s, r)) &&
+                         body.score >= kFaintBodyScore && s.dipped_frames < kMaxDipFrames &&
                          same_brightness(s, img, body);
         if (body.valid && body.score < kCutScore) {
             set_lost(s);  // the kernel may hold some edge, but not in the scene it was in
@@ -1027,13 +1023,6 @@ struct Tracker::Impl {
     // than half the walk that moves a hold).
     bool court_rests(const Slot& s, double r) const {
         return s.court_path.seen >= kCourtWindow && s.court_path.walked() < 0.5 * kCourtWalkRadii * r;
-    }
-    // Whether her court was seen in each frame of this hold (the last kCourtWindow of them, at
-    // least two) and stood still, as in court_rests(): a dip may come before the court has
-    // been seen for kCourtWindow frames (1920x1080 `occluded` seed 133: two frames into a hold).
-    bool court_stands_still(const Slot& s, double r) const {
-        const CourtPath& c = s.court_path;
-        return c.seen >= std::max(2, std::min(kCourtWindow, c.frames)) && c.walked() < 0.5 * kCourtWalkRadii * r;
     }
     // Whether her court has gone kCourtDriftRadii one way over the last kCourtDriftWindow frames
     // of a hold at rest without the held place following (follow_court() moves it only with a

@@ -1198,22 +1198,24 @@ TEST(Tracker, AFainterLookAlikeFarAwayDoesNotTakeAHiddenQueen) {
 // A resting queen held under the worker sitting on her marker walks off, the worker riding on
 // her. The patch around the place she rested now slides on with her, 1.5 px a frame: she is
 // given up within a few frames instead of being reported where she rested.
-// `occluded` seed 119: a crawling worker stops on the resting queen and hides her marker from
-// frame 168 on (under 7 % of it shows until frame 236). As more workers crowd over her, the
-// match of her body patch stays at 0.70-0.75 for six frames in a row (197-202) before it
-// recovers, while her court stands still around her: she was given up in frame 199 and lost for
-// 43 frames without moving. A dip is ridden out past two frames while her court stands still.
-TEST(Tracker, ARestingQueenIsHeldThroughALongDipWhileHerCourtStandsStill) {
+// Unseen `occluded` seed 144: the queen rests with her marker hidden from frame 656 and walks
+// off under the bees in frame 661, 2-3 px a frame. Her body patch's match dips under 0.75 from
+// frame 664 (0.60-0.75 for nine frames) while the court's blocks, which see the bees over her
+// and not her, stand still. Riding out that dip (a rule tried for `occluded` seed 119, whose
+// queen rested through such a dip) held her 7-17 px behind her in frames 667-672; she is
+// given up instead, after two dip frames.
+TEST(Tracker, AQueenWhoWalksOffDuringALongDipIsNotHeldBehind) {
     synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
-    cfg.seed = 119;
+    cfg.seed = 144;
     Tracker fusion;
-    int held = 0;
-    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 150, 152, 242, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
-        ASSERT_NE(m.state, TrackState::Lost) << "frame " << f << ", " << truth.visible << " of the marker showing";
-        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f;
-        held += f >= 168 && truth.visible < 0.07;
+    double start_x = 0, start_y = 0, walked = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 500, 502, 675, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (f == 660) start_x = truth.x, start_y = truth.y;
+        if (f == 672) walked = std::hypot(truth.x - start_x, truth.y - start_y);
+        if (m.state == TrackState::Lost) return;
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f << ", " << truth.visible << " of the marker showing";
     }));
-    EXPECT_GE(held, 60) << "the worker must hide her marker for this test to mean anything";
+    EXPECT_GE(walked, 14.0) << "she must walk off hidden for this test to mean anything";
 }
 
 TEST(Tracker, ARestingQueenWhoWalksOffUnderTheWorkerIsGivenUp) {
