@@ -1195,9 +1195,6 @@ TEST(Tracker, AFainterLookAlikeFarAwayDoesNotTakeAHiddenQueen) {
     EXPECT_GT(reports, 10);
 }
 
-// A resting queen held under the worker sitting on her marker walks off, the worker riding on
-// her. The patch around the place she rested now slides on with her, 1.5 px a frame: she is
-// given up within a few frames instead of being reported where she rested.
 // Unseen `occluded` seed 144: the queen rests with her marker hidden from frame 656 and walks
 // off under the bees in frame 661, 2-3 px a frame. Her body patch's match dips under 0.75 from
 // frame 664 (0.60-0.75 for nine frames) while the court's blocks, which see the bees over her
@@ -1218,6 +1215,9 @@ TEST(Tracker, AQueenWhoWalksOffDuringALongDipIsNotHeldBehind) {
     EXPECT_GE(walked, 14.0) << "she must walk off hidden for this test to mean anything";
 }
 
+// A resting queen held under the worker sitting on her marker walks off, the worker riding on
+// her. The patch around the place she rested now slides on with her, 1.5 px a frame: she is
+// given up within a few frames instead of being reported where she rested.
 TEST(Tracker, ARestingQueenWhoWalksOffUnderTheWorkerIsGivenUp) {
     std::mt19937 rng(47);
     const QueenScene scene(rng, 320, 200);
