@@ -17,6 +17,7 @@ whycomb_sources = files(
   'src/marker_renderer.cpp',
   'src/conv_tracker.cpp',
   'src/edge_tracker.cpp',
+  'src/edge_chains.cpp',
   'src/comb_lattice.cpp',
   'src/print_span.cpp',
   'src/tracker.cpp',

@@ -57,67 +57,80 @@ void EdgeRingTracker::reserve(double half_window) {
     detail::make_room(gx_, need);
     detail::make_room(gy_, need);
     offsets_.reserve(dx_.size());
+    const std::size_t grid_side = static_cast<std::size_t>(std::ceil(std::max(half_window, 0.0))) + 2;
+    detail::make_room(grid_, grid_side * grid_side);
 }
 
 template <class Pixel>
-ConvMatch EdgeRingTracker::match_impl(const ImageViewT<Pixel>& img, double px, double py, double half) const {
-    ConvMatch best;
-    const int x0 = std::max(reach_, static_cast<int>(std::floor(px - half)));
-    const int x1 = std::min(img.width - 1 - reach_, static_cast<int>(std::ceil(px + half)));
-    const int y0 = std::max(reach_, static_cast<int>(std::floor(py - half)));
-    const int y1 = std::min(img.height - 1 - reach_, static_cast<int>(std::ceil(py + half)));
-    if (x0 > x1 || y0 > y1) return best;
+bool EdgeRingTracker::take_gradient(const ImageViewT<Pixel>& img, double px, double py, double half,
+                                    Window& w) const {
+    w.x0 = std::max(reach_, static_cast<int>(std::floor(px - half)));
+    w.x1 = std::min(img.width - 1 - reach_, static_cast<int>(std::ceil(px + half)));
+    w.y0 = std::max(reach_, static_cast<int>(std::floor(py - half)));
+    w.y1 = std::min(img.height - 1 - reach_, static_cast<int>(std::ceil(py + half)));
+    if (w.x0 > w.x1 || w.y0 > w.y1) return false;
 
     // The gradient of the region the ring can reach (the window, the ring, one more pixel for
     // the peak's neighbours), once: every window position then reads it reach^2 times.
-    const int rx0 = x0 - reach_ + 1, ry0 = y0 - reach_ + 1;
-    const int rw = (x1 - x0) + 2 * reach_ - 1, rh = (y1 - y0) + 2 * reach_ - 1;
+    w.rx0 = w.x0 - reach_ + 1;
+    w.ry0 = w.y0 - reach_ + 1;
+    w.rw = (w.x1 - w.x0) + 2 * reach_ - 1;
+    const int rh = (w.y1 - w.y0) + 2 * reach_ - 1;
     // The window grows frame by frame while a marker is lost.
-    const std::size_t need = static_cast<std::size_t>(rw) * rh;
+    const std::size_t need = static_cast<std::size_t>(w.rw) * rh;
     detail::make_room(gx_, need);
     detail::make_room(gy_, need);
     gx_.resize(need);
     gy_.resize(need);
     for (int y = 0; y < rh; ++y) {
-        const int iy = ry0 + y;
+        const int iy = w.ry0 + y;
         const Pixel* row = img.row(iy);
         const Pixel* up = img.row(iy - 1);
         const Pixel* down = img.row(iy + 1);
-        float* gxr = gx_.data() + static_cast<std::size_t>(y) * rw;
-        float* gyr = gy_.data() + static_cast<std::size_t>(y) * rw;
-        for (int x = 0; x < rw; ++x) {
-            const int ix = rx0 + x;
+        float* gxr = gx_.data() + static_cast<std::size_t>(y) * w.rw;
+        float* gyr = gy_.data() + static_cast<std::size_t>(y) * w.rw;
+        for (int x = 0; x < w.rw; ++x) {
+            const int ix = w.rx0 + x;
             gxr[x] = 0.5f * (float(row[ix + 1]) - float(row[ix - 1]));
             gyr[x] = 0.5f * (float(down[ix]) - float(up[ix]));
         }
     }
     offsets_.resize(dx_.size());
-    for (std::size_t k = 0; k < dx_.size(); ++k) offsets_[k] = dy_[k] * rw + dx_[k];
-    const float inv_n = 1.0f / static_cast<float>(dx_.size());
-    auto score = [&](int x, int y) {
-        const std::ptrdiff_t base = static_cast<std::ptrdiff_t>(y - ry0) * rw + (x - rx0);
-        float sum = 0;
-        for (std::size_t k = 0; k < offsets_.size(); ++k) {
-            const std::ptrdiff_t i = base + offsets_[k];
-            const float g = gx_[static_cast<std::size_t>(i)] * nx_[k] + gy_[static_cast<std::size_t>(i)] * ny_[k];
-            sum += g > 0 ? g : 0;
-        }
-        return double(sum * inv_n);
-    };
+    for (std::size_t k = 0; k < dx_.size(); ++k) offsets_[k] = dy_[k] * w.rw + dx_[k];
+    return true;
+}
+
+double EdgeRingTracker::ring_score(const Window& w, int x, int y) const {
+    const std::ptrdiff_t base = static_cast<std::ptrdiff_t>(y - w.ry0) * w.rw + (x - w.rx0);
+    float sum = 0;
+    for (std::size_t k = 0; k < offsets_.size(); ++k) {
+        const std::ptrdiff_t i = base + offsets_[k];
+        const float g = gx_[static_cast<std::size_t>(i)] * nx_[k] + gy_[static_cast<std::size_t>(i)] * ny_[k];
+        sum += g > 0 ? g : 0;
+    }
+    return double(sum * (1.0f / static_cast<float>(dx_.size())));
+}
+
+template <class Pixel>
+ConvMatch EdgeRingTracker::match_impl(const ImageViewT<Pixel>& img, double px, double py, double half) const {
+    ConvMatch best;
+    Window w;
+    if (!take_gradient(img, px, py, half, w)) return best;
+    auto score = [&](int x, int y) { return ring_score(w, x, y); };
 
     // A 2-px grid first (a blurred edge ring responds over about 3 px), then a climb to the
     // best pixel around it.
     double top = -1;
-    int bx = x0, by = y0;
-    for (int y = y0; y <= y1; y += 2)
-        for (int x = x0; x <= x1; x += 2) {
+    int bx = w.x0, by = w.y0;
+    for (int y = w.y0; y <= w.y1; y += 2)
+        for (int x = w.x0; x <= w.x1; x += 2) {
             const double sc = score(x, y);
             if (sc > top) { top = sc; bx = x; by = y; }
         }
     for (int iter = 0; iter < 8; ++iter) {
         const int cx = bx, cy = by;
-        for (int y = std::max(y0, cy - 1); y <= std::min(y1, cy + 1); ++y)
-            for (int x = std::max(x0, cx - 1); x <= std::min(x1, cx + 1); ++x) {
+        for (int y = std::max(w.y0, cy - 1); y <= std::min(w.y1, cy + 1); ++y)
+            for (int x = std::max(w.x0, cx - 1); x <= std::min(w.x1, cx + 1); ++x) {
                 if (x == cx && y == cy) continue;
                 const double sc = score(x, y);
                 if (sc > top) { top = sc; bx = x; by = y; }
@@ -136,6 +149,49 @@ ConvMatch EdgeRingTracker::match_impl(const ImageViewT<Pixel>& img, double px, d
     best.x += vertex(score(bx - 1, by), top, score(bx + 1, by));
     best.y += vertex(score(bx, by - 1), top, score(bx, by + 1));
     return best;
+}
+
+template <class Pixel>
+int EdgeRingTracker::peaks_impl(const ImageViewT<Pixel>& img, double px, double py, double half, double apart,
+                                ConvMatch* out, int count) const {
+    Window w;
+    if (!take_gradient(img, px, py, half, w)) return 0;
+    // The 2-px grid's scores, then the best `count` that keep `apart` from each other.
+    const int nx = (w.x1 - w.x0) / 2 + 1, ny = (w.y1 - w.y0) / 2 + 1;
+    const std::size_t n = static_cast<std::size_t>(nx) * ny;
+    detail::make_room(grid_, n);
+    grid_.resize(n);
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+            grid_[static_cast<std::size_t>(j) * nx + i] = ring_score(w, w.x0 + 2 * i, w.y0 + 2 * j);
+    int found = 0;
+    while (found < count) {
+        double top = -1;
+        std::size_t at = n;
+        for (std::size_t k = 0; k < n; ++k) {
+            if (!(grid_[k] > top)) continue;
+            const double x = w.x0 + 2.0 * (k % nx), y = w.y0 + 2.0 * (k / nx);
+            bool near = false;
+            for (int f = 0; f < found && !near; ++f) near = std::hypot(x - out[f].x, y - out[f].y) < apart;
+            if (near) continue;
+            top = grid_[k];
+            at = k;
+        }
+        if (at == n) break;
+        ConvMatch& m = out[found++];
+        m.valid = true;
+        m.x = w.x0 + 2.0 * (at % nx);
+        m.y = w.y0 + 2.0 * (at / nx);
+        m.score = top / reference_;
+    }
+    return found;
+}
+
+int EdgeRingTracker::peaks(const ImageView& image, double px, double py, double half_window, double apart,
+                           ConvMatch* out, int count) const {
+    if (dx_.empty() || !(reference_ > 0) || image.empty() || count <= 0) return 0;
+    if (image.format == PixelFormat::Gray8) return peaks_impl(image.as8(), px, py, half_window, apart, out, count);
+    return peaks_impl(image.as16(), px, py, half_window, apart, out, count);
 }
 
 ConvMatch EdgeRingTracker::match(const ImageView& image, double px, double py, double half_window) const {

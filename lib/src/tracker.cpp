@@ -5,6 +5,7 @@
 #include "whycomb/comb_lattice.h"
 #include "whycomb/conv_tracker.h"
 #include "whycomb/court_flow.h"
+#include "whycomb/edge_chains.h"
 #include "whycomb/edge_tracker.h"
 #include "whycomb/position_buffer.h"
 #include "whycomb/print_span.h"
@@ -148,6 +149,8 @@ struct Slot {
     double gone_vx = 0, gone_vy = 0;  // its velocity when it was lost (trail.velocity()) ...
     double gone_speed_error = 0;      // ... and that velocity's standard error
     bool cut = false;         // lost because the view around it changed (a cut, a camera move)
+    EdgeChains chains;        // faint edges around it while lost (edge_chains.h) ...
+    bool chain_led = false;   // ... and whether it is followed by the one that walked steadily
     // A marker seen in part beyond the motion gate that did not read clearly, waiting for the
     // next frame to read there again (Impl::seen_twice()): where it was, and in which frame
     // (0: none waits; frames count from 1 while one is processed).
@@ -297,6 +300,8 @@ struct Tracker::Impl {
             s.court.reserve(kCourtReserveScale * std::max(at.a, 2.0));
         }
         s.cut = false;
+        s.chains.clear();
+        s.chain_led = false;
         capture_body(s, img);
     }
 
@@ -759,6 +764,7 @@ struct Tracker::Impl {
         // last seen; the window is no larger, so the kernel cannot jump to a look-alike. A lost
         // marker is taken back by the kernel only close to where it vanished and on clear
         // evidence; further away only the detector, which reads its code, re-acquires it.
+        if (fusion && s.chain_led && follow_chain(s, img, r)) return;
         const bool lost = s.r.state == TrackState::Lost;
         double half = p.search_window * r;
         double needed = p.min_correlation;
@@ -770,6 +776,25 @@ struct Tracker::Impl {
         if (fusion && lost) needed = std::min(1.0, p.min_correlation + kFaintReacquireMargin);
         ConvMatch m = fusion && s.edge.initialised() ? s.edge.match(img, px, py, half)
                                                      : s.conv.match(img, px, py, half);
+        // Where the last frames' faint edges went (edge_chains.h); not after a cut, where the
+        // old position says little.
+        int steady = -1;
+        if (fusion && lost && !s.cut && s.edge.initialised() && p.max_speed > 0) {
+            s.chains.follow(s.edge, img, result.frame, r);
+            for (int i = 0; i < s.chains.size(); ++i) {
+                const EdgeChains::Hit& h = s.chains.last(i);
+                if (h.frame != result.frame) continue;
+                ConvMatch at;
+                at.valid = true;
+                at.x = h.x;
+                at.y = h.y;
+                s.chains.set_print(i, print_correlation(s, img, at));
+            }
+            s.chains.seed(s.edge, img, result.frame, px, py, half, r);
+            steady = s.chains.steady(result.frame, r);
+        } else {
+            s.chains.clear();
+        }
         if (m.valid && fusion && m.score < needed) m.valid = false;
         // Fog and defocus can keep the detector off a marker in plain view for longer than the
         // bound (1920x1080 seed 62: frames 42-351, the kernel 0.2-1.1 px off her at edge scores
@@ -831,6 +856,11 @@ struct Tracker::Impl {
             s.cut = false;
         }
         bool kernel_ok = m.valid && !(fusion && m.score < p.min_correlation);
+        // No edge takes her back, but one of the faint edges around has walked on steadily.
+        if (lost && !kernel_ok && steady >= 0) {
+            take_chain(s, steady, img);
+            return;
+        }
         // A faint edge a frame's plausible step away from where the marker should be is another
         // bee's (a worker hurrying past the queen), not the marker's.
         if (kernel_ok && fusion && !lost && m.score < kWeakKernel && std::hypot(m.x - px, m.y - py) > kWeakStepRadii * r)
@@ -961,6 +991,41 @@ struct Tracker::Impl {
         const bool walked_off = leave_hold(s, px0, py0);
         update_velocity(s, had_position && !walked_off, px0, py0);
         capture_body(s, img);
+    }
+
+    // A lost marker taken back at the faint edge that walked steadily (edge_chains.h): it is
+    // followed by that edge alone while the edge stays faint.
+    void take_chain(Slot& s, int chain, const ImageView& img) {
+        s.chains.keep_only(chain);
+        s.chain_led = true;
+        report_chain(s, img);
+    }
+    void report_chain(Slot& s, const ImageView& img) {
+        const EdgeChains::Hit& h = s.chains.last(0);
+        s.r.state = TrackState::Tracked;
+        s.r.x = h.x;
+        s.r.y = h.y;
+        s.r.confidence = std::clamp(h.score, 0.0, 1.0);
+        s.lost_frames = 0;
+        s.hidden_frames = 0;
+        s.held_still = false;
+        s.chains.velocity(0, s.vx, s.vy);
+        capture_body(s, img);
+    }
+    // Follows the chain that leads the slot. False when its edge has grown clear enough for the
+    // kernel, which then follows it; the chain found nowhere near loses the marker again.
+    bool follow_chain(Slot& s, const ImageView& img, double r) {
+        s.chains.follow(s.edge, img, result.frame, r);
+        const bool found = !s.chains.empty() && s.chains.last(0).frame == result.frame;
+        if (found && s.chains.last(0).score < kWeakKernel) {
+            report_chain(s, img);
+            return true;
+        }
+        s.chains.clear();
+        s.chain_led = false;
+        if (found) return false;
+        set_lost(s);
+        return true;
     }
 
     // Whether (x, y) lies ahead of where a walking marker was lost, along the way it walked

@@ -1,5 +1,5 @@
 unit_sources = files('test_necklace.cpp', 'test_code_reader.cpp', 'test_dark_segments.cpp', 'test_settings_validation.cpp', 'test_detector.cpp', 'test_appearance.cpp', 'test_comb_lattice.cpp', 'test_print_span.cpp',
-  'test_tracker.cpp', 'test_position_buffer.cpp', 'test_court_flow.cpp',
+  'test_tracker.cpp', 'test_position_buffer.cpp', 'test_court_flow.cpp', 'test_edge_chains.cpp',
   'test_acceptance.cpp', 'test_frame_record.cpp', 'test_track_csv.cpp')
 subdir('synth')   # appends synth tests
 subdir('eval')    # appends evaluation tests

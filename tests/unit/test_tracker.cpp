@@ -1215,6 +1215,34 @@ TEST(Tracker, AQueenWhoWalksOffDuringALongDipIsNotHeldBehind) {
     EXPECT_GE(walked, 14.0) << "she must walk off hidden for this test to mean anything";
 }
 
+// Unseen `occluded` seed 144, after the frames above: given up in frame 666, she walks on 2 px a
+// frame under the bees, 55 px by frame 697, with at most a tenth of her marker showing until
+// frame 685. Every frame the edge kernel's best faint match lay elsewhere (the comb's cells, the
+// heads around her), and she was taken back only in frame 698, the carried-over report 24-55 px
+// behind her. Followed from frame to frame, the sliver of her edge walks on steadily and the
+// others do not (edge_chains.h): she is reported again from frame 672, within 7 px.
+TEST(Tracker, AQueenWhoWalksOnHiddenIsFollowedByHerSteadyEdge) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 144;
+    Tracker fusion;
+    int reported = 0, found_at = -1;
+    double start_x = 0, start_y = 0, walked = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_frames(cfg, fusion, 500, 700, [&](int f, const synth::FrameTruth& truth, const FrameResult& r) {
+        if (f == 666) start_x = truth.x, start_y = truth.y;
+        if (f == 697) walked = std::hypot(truth.x - start_x, truth.y - start_y);
+        if (r.markers.empty()) return;  // until a track starts on her in the whole frame
+        if (found_at < 0) found_at = f;
+        const MarkerResult& m = r.markers[0];
+        if (m.state == TrackState::Lost) return;
+        if (f >= 672 && f <= 697) ++reported;
+        EXPECT_LT(std::hypot(m.x - truth.x, m.y - truth.y), 7.0) << "frame " << f << ", " << truth.visible << " of the marker showing";
+    }));
+    EXPECT_GE(found_at, 0);
+    EXPECT_LE(found_at, 510) << "found where the test of the dip above finds her";
+    EXPECT_GE(walked, 40.0) << "she must walk off hidden for this test to mean anything";
+    EXPECT_GE(reported, 20) << "of the 26 frames 672-697";
+}
+
 // A resting queen held under the worker sitting on her marker walks off, the worker riding on
 // her. The patch around the place she rested now slides on with her, 1.5 px a frame: she is
 // given up within a few frames instead of being reported where she rested.

@@ -35,9 +35,27 @@ public:
     // score = fraction of the reference edge strength found there (about 0..1).
     ConvMatch match(const ImageView& image, double px, double py, double half_window) const;
 
+    // The best ring positions on a 2-px grid in that window, each at least `apart` px from a
+    // better one, best first: up to `count` into `out`; returns how many. A faint edge scores
+    // no higher than the comb's ring-shaped cells, so one best match cannot tell which is the
+    // marker; the tracker follows several and sees which walks (edge_chains.h).
+    int peaks(const ImageView& image, double px, double py, double half_window, double apart, ConvMatch* out,
+              int count) const;
+
 private:
+    // The window's positions and the region of the gradient that its ring positions read.
+    struct Window {
+        int x0 = 0, x1 = -1, y0 = 0, y1 = -1;  // ring centres
+        int rx0 = 0, ry0 = 0, rw = 0;          // gradient region: origin and row length
+    };
+    template <class Pixel>
+    bool take_gradient(const ImageViewT<Pixel>& img, double px, double py, double half, Window& w) const;
+    double ring_score(const Window& w, int x, int y) const;  // before the division by reference_
     template <class Pixel>
     ConvMatch match_impl(const ImageViewT<Pixel>& img, double px, double py, double half) const;
+    template <class Pixel>
+    int peaks_impl(const ImageViewT<Pixel>& img, double px, double py, double half, double apart, ConvMatch* out,
+                   int count) const;
 
     Ellipse shape_;
     int reach_ = 0;
@@ -47,6 +65,7 @@ private:
     // Scratch of match(), kept so that tracking allocates nothing per frame.
     mutable std::vector<float> gx_, gy_;
     mutable std::vector<std::ptrdiff_t> offsets_;
+    mutable std::vector<double> grid_;  // peaks()' grid scores
 };
 
 }  // namespace whycomb

@@ -1,0 +1,117 @@
+// Faint edges followed over frames (edge_chains.h): the one that walks steadily is the marker.
+#include "whycomb/edge_chains.h"
+
+#include "render_helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace whycomb;
+using namespace whycomb::test;
+
+namespace {
+
+constexpr double kRadius = 11, kY = 100;
+
+// A 22-px marker on a blurred comb texture, its middle band hidden under a worker lying along
+// it, 22 px wide: only slivers of its rim show above and below the bee (edge score 0.32, under
+// what takes a lost marker back). Two look-alikes rest 55 px off her path, mostly hidden under
+// bees of their own: 0.24 with the bees 6 px off their centres, 0.50 with them 16 px off.
+struct HiddenWalk {
+    std::mt19937 rng{7};
+    Canvas comb = textured(360, 200, rng, 2.0);
+    double look_alike_shown = 6;
+
+    Image8 frame(double queen_x, bool covered) {
+        Canvas c = comb;
+        MarkerPose pose;
+        pose.radius = kRadius;
+        pose.y = kY;
+        pose.x = queen_x;
+        draw_marker(c, pose, MarkerLook{}, 3);
+        for (double ly : {kY - 55, kY + 55}) {
+            pose.x = 190;
+            pose.y = ly;
+            draw_marker(c, pose, MarkerLook{}, 3);
+            draw_bee(c, 190 + look_alike_shown, ly, 60, 24, 0);
+        }
+        if (covered) draw_bee(c, queen_x + 4, kY, 70, 22, 0);
+        add_noise(c, 3, rng);
+        return to_image8(c);
+    }
+};
+
+}  // namespace
+
+// She walks on at 2 px a frame under the worker: the chain on her rim is steady within a few
+// frames and stays on her; the look-alikes never are.
+TEST(EdgeChains, TheEdgeThatWalksOnSteadilyIsTheHiddenMarker) {
+    HiddenWalk scene;
+    EdgeRingTracker edge;
+    double x = 120;
+    const Image8 clear = scene.frame(x, false);
+    edge.init(Ellipse{x, kY, kRadius, kRadius, 0}, clear.view());
+    ASSERT_TRUE(edge.initialised());
+    EdgeChains chains;
+    int steady_from = -1;
+    for (int f = 1; f <= 20; ++f) {
+        x += 2;
+        const Image8 img = scene.frame(x, true);
+        if (f == 1) {
+            EXPECT_LT(edge.match(img.view(), x, kY, 2).score, 0.4) << "her edge must be faint";
+            EXPECT_GT(edge.match(img.view(), 190, kY - 55, 2).score, 0.15) << "the look-alikes must be followed";
+        }
+        chains.follow(edge, img.view(), f, kRadius);
+        chains.seed(edge, img.view(), f, 120, kY, 9 * kRadius, kRadius);
+        const int i = chains.steady(f, kRadius);
+        if (i < 0) continue;
+        if (steady_from < 0) steady_from = f;
+        EXPECT_LT(std::hypot(chains.last(i).x - x, chains.last(i).y - kY), 2.0) << "frame " << f;
+        double vx = 0, vy = 0;
+        chains.velocity(i, vx, vy);
+        EXPECT_NEAR(vx, 2.0, 0.6) << "frame " << f;
+    }
+    EXPECT_GE(steady_from, 6) << "steady only after kSteadyHits frames in which it was followed";
+    EXPECT_LE(steady_from, 10);
+}
+
+// Resting under the worker she shows the same slivers, but nothing walks: no chain is steady.
+TEST(EdgeChains, NothingIsSteadyWhereNothingWalks) {
+    HiddenWalk scene;
+    EdgeRingTracker edge;
+    const double x = 120;
+    edge.init(Ellipse{x, kY, kRadius, kRadius, 0}, scene.frame(x, false).view());
+    EdgeChains chains;
+    for (int f = 1; f <= 30; ++f) {
+        const Image8 img = scene.frame(x, true);
+        chains.follow(edge, img.view(), f, kRadius);
+        chains.seed(edge, img.view(), f, x, kY, 9 * kRadius, kRadius);
+        EXPECT_LT(chains.steady(f, kRadius), 0) << "frame " << f;
+    }
+    EXPECT_FALSE(chains.empty()) << "the edges are followed all the same";
+    chains.clear();
+    EXPECT_TRUE(chains.empty());
+}
+
+// A faint edge is trusted only as the clearest around: with the look-alikes showing more edge
+// than she does, her walk alone does not make her chain steady.
+TEST(EdgeChains, AClearerEdgeAroundHoldsOffAFaintWalker) {
+    HiddenWalk scene;
+    scene.look_alike_shown = 16;
+    EdgeRingTracker edge;
+    double x = 120;
+    edge.init(Ellipse{x, kY, kRadius, kRadius, 0}, scene.frame(x, false).view());
+    EdgeChains chains;
+    for (int f = 1; f <= 20; ++f) {
+        x += 2;
+        const Image8 img = scene.frame(x, true);
+        if (f == 1) {
+            EXPECT_GT(edge.match(img.view(), 190, kY - 55, 2).score, edge.match(img.view(), x, kY, 2).score);
+        }
+        chains.follow(edge, img.view(), f, kRadius);
+        chains.seed(edge, img.view(), f, 120, kY, 9 * kRadius, kRadius);
+        EXPECT_LT(chains.steady(f, kRadius), 0) << "frame " << f;
+    }
+}
