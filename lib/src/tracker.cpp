@@ -783,12 +783,7 @@ struct Tracker::Impl {
             s.chains.follow(s.edge, img, result.frame, r);
             for (int i = 0; i < s.chains.size(); ++i) {
                 const EdgeChains::Hit& h = s.chains.last(i);
-                if (h.frame != result.frame) continue;
-                ConvMatch at;
-                at.valid = true;
-                at.x = h.x;
-                at.y = h.y;
-                s.chains.set_print(i, print_correlation(s, img, at));
+                if (h.frame == result.frame) s.chains.set_print(i, print_correlation(s, img, ConvMatch{true, h.x, h.y, h.score}));
             }
             s.chains.seed(s.edge, img, result.frame, px, py, half, r);
             steady = s.chains.steady(result.frame, r);

@@ -64,3 +64,33 @@ TEST(Allocations, NoneWhileTheQueenIsDetectedOrTracked) {
         EXPECT_EQ(allocations, 0) << "bands " << bands;
     }
 }
+
+// `occluded` seed 144, frames 500-700: she is held hidden, `lost` from frame 666 while she walks
+// on under the bees, and followed by the faint edge that walks steadily from frame 672
+// (edge_chains.h). The lost search's window grows frame by frame: its scratch is reserved when
+// the kernels are built, so neither it nor the chains allocate.
+TEST(Allocations, NoneWhileTheQueenIsLostOrFollowedByHerSteadyEdge) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 144;
+    synth::HiveSequence hive(cfg);
+    Tracker tracker;
+    int lost = 0, tracked = 0;
+    long allocations = 0;
+    for (int f = 500; f <= 700; ++f) {
+        const Image8 img = hive.render(f);
+        g_allocations = 0;
+        g_counting = f >= 640;
+        const FrameResult& r = tracker.process(img.view());
+        g_counting = false;
+        if (f < 640) continue;
+        ASSERT_EQ(r.markers.size(), 1u) << "frame " << f;
+        const TrackState s = r.markers[0].state;
+        lost += s == TrackState::Lost;
+        tracked += s == TrackState::Tracked && f >= 672 && f <= 697;
+        EXPECT_EQ(g_allocations, 0) << "frame " << f << " (" << to_string(s) << ")";
+        allocations += g_allocations;
+    }
+    EXPECT_GE(lost, 5) << "the test needs frames in which she is lost";
+    EXPECT_GE(tracked, 20) << "the test needs frames in which her steady edge leads her";
+    EXPECT_EQ(allocations, 0);
+}
