@@ -242,6 +242,15 @@ struct Tracker::Impl {
     // debris with a leg across it, 0.75-0.8 of her size, read as her code after a cut to a shot
     // without her (unseen `falsepos` seed 15).
     static constexpr double kFarSizeTolerance = 0.15;
+    // ... and its view of the marker: her outline's axis ratio changes only as her thorax tilts
+    // (0.93-1.0 in 102 jumps and re-acquisitions of a lost marker on 18 of our sequences), while
+    // a ring larva in a cell, after a cut to a shot without her, read as her code with a ratio
+    // of 0.81 and was followed for 43 frames (unseen `falsepos` seed 151: print 0.82, rim 0.21).
+    bool same_aspect(const Slot& s, const Detection& d) const {
+        if (!(s.r.a > 0 && s.r.b > 0 && d.outer.a > 0)) return true;
+        return std::abs(d.outer.b / d.outer.a - s.r.b / s.r.a) <= kFarAspectTolerance;
+    }
+    static constexpr double kFarAspectTolerance = 0.1;
     static constexpr double kNearQuality = 0.5;     // partial occlusion halves a reading at most
     static constexpr double kFarQuality = 0.3;      // a re-acquisition elsewhere, perhaps under
                                                     // thicker fog (it must also look like a
@@ -449,7 +458,7 @@ struct Tracker::Impl {
             if (used[k] || !id_acceptable(dets[k].id)) continue;
             if (std::hypot(dets[k].x - px, dets[k].y - py) <= gate) continue;
             if (!same_marker(s, dets[k], far_quality(), kFarSizeTolerance)) continue;
-            if (p.method == Method::WhyComb && !acquirable(k)) continue;
+            if (p.method == Method::WhyComb && !(same_aspect(s, dets[k]) && acquirable(k))) continue;
             const double q = quality(dets[k]);
             if (q > best_q) { best_q = q; best = static_cast<int>(k); }
         }

@@ -601,6 +601,30 @@ void replay_hive(const synth::HiveConfig& cfg, Tracker& tracker, int first, int 
 
 }  // namespace
 
+// Unseen `falsepos` seed 151: the queen, detected to frame 288, is cut away in frame 289 to a
+// shot without her. In frame 317 a ring larva in a cell reads as her code (print 0.82, rim
+// 0.21), the detector's outline of it 12.2 by 9.8 px where hers was 11.1 by 10.9: the larva
+// took the lost track and was reported for the 43 frames to the end of the shot. A jump keeps
+// the outline's axis ratio (same_aspect()): no frame of the shot is reported.
+TEST(Tracker, ALookAlikeOfAnotherShapeDoesNotTakeHerAfterACut) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::FalsePos);
+    cfg.seed = 151;
+    Tracker fusion;
+    int seen = 0, shot_frames = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_frames(cfg, fusion, 270, 359, [&](int f, const synth::FrameTruth& truth, const FrameResult& r) {
+        if (f <= 288) {
+            seen += reports(r);
+            return;
+        }
+        EXPECT_FALSE(truth.marker_present) << "frame " << f << ": the test needs the shot without her";
+        ++shot_frames;
+        EXPECT_FALSE(reports(r)) << "frame " << f << ": reported in a shot without her, at " << r.markers[0].x << ", "
+                                 << r.markers[0].y;
+    }));
+    EXPECT_GE(seen, 10) << "the queen must be followed before the cut";
+    EXPECT_EQ(shot_frames, 71);
+}
+
 // `falsepos` seed 29 with a 3-bit marker: the queen rests with her marker hidden from frame 88
 // on and is held there; in frame 120 the view is cut to a shot without her. Her surroundings'
 // match dips to 0.61 at the cut, as it does under shuffling workers, but the patch brightens as
