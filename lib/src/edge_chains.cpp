@@ -50,11 +50,9 @@ void EdgeChains::follow(const EdgeRingTracker& edge, const ImageView& image, std
     count_ = kept;
 }
 
-void EdgeChains::seed(const EdgeRingTracker& edge, const ImageView& image, std::uint64_t frame, double px,
-                      double py, double half, double radius) {
-    const int n = edge.peaks(image, px, py, half, radius, seeds_.data(), kSeedsPerFrame);
-    for (int k = 0; k < n && count_ < kMaxChains; ++k) {
-        const ConvMatch& m = seeds_[static_cast<std::size_t>(k)];
+void EdgeChains::seed(const EdgeRingTracker::Peaks& peaks, std::uint64_t frame, double radius) {
+    for (int k = 0; k < peaks.found && count_ < kMaxChains; ++k) {
+        const ConvMatch& m = peaks.at[static_cast<std::size_t>(k)];
         if (m.score < kMinScore) break;  // best first
         bool followed = false;
         for (int i = 0; i < count_ && !followed; ++i) {

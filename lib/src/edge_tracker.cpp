@@ -112,21 +112,30 @@ double EdgeRingTracker::ring_score(const Window& w, int x, int y) const {
 }
 
 template <class Pixel>
-ConvMatch EdgeRingTracker::match_impl(const ImageViewT<Pixel>& img, double px, double py, double half) const {
+ConvMatch EdgeRingTracker::match_impl(const ImageViewT<Pixel>& img, double px, double py, double half,
+                                      Peaks* peaks) const {
     ConvMatch best;
     Window w;
     if (!take_gradient(img, px, py, half, w)) return best;
     auto score = [&](int x, int y) { return ring_score(w, x, y); };
 
     // A 2-px grid first (a blurred edge ring responds over about 3 px), then a climb to the
-    // best pixel around it.
+    // best pixel around it. The grid's scores are kept when its peaks are asked for.
+    const int nx = (w.x1 - w.x0) / 2 + 1, ny = (w.y1 - w.y0) / 2 + 1;
+    if (peaks) {
+        detail::make_room(grid_, static_cast<std::size_t>(nx) * ny);
+        grid_.resize(static_cast<std::size_t>(nx) * ny);
+    }
     double top = -1;
     int bx = w.x0, by = w.y0;
-    for (int y = w.y0; y <= w.y1; y += 2)
-        for (int x = w.x0; x <= w.x1; x += 2) {
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+            const int x = w.x0 + 2 * i, y = w.y0 + 2 * j;
             const double sc = score(x, y);
+            if (peaks) grid_[static_cast<std::size_t>(j) * nx + i] = sc;
             if (sc > top) { top = sc; bx = x; by = y; }
         }
+    if (peaks) pick_peaks(w, nx, *peaks);
     for (int iter = 0; iter < 8; ++iter) {
         const int cx = bx, cy = by;
         for (int y = std::max(w.y0, cy - 1); y <= std::min(w.y1, cy + 1); ++y)
@@ -151,53 +160,38 @@ ConvMatch EdgeRingTracker::match_impl(const ImageViewT<Pixel>& img, double px, d
     return best;
 }
 
-template <class Pixel>
-int EdgeRingTracker::peaks_impl(const ImageViewT<Pixel>& img, double px, double py, double half, double apart,
-                                ConvMatch* out, int count) const {
-    Window w;
-    if (!take_gradient(img, px, py, half, w)) return 0;
-    // The 2-px grid's scores, then the best `count` that keep `apart` from each other.
-    const int nx = (w.x1 - w.x0) / 2 + 1, ny = (w.y1 - w.y0) / 2 + 1;
-    const std::size_t n = static_cast<std::size_t>(nx) * ny;
-    detail::make_room(grid_, n);
-    grid_.resize(n);
-    for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i)
-            grid_[static_cast<std::size_t>(j) * nx + i] = ring_score(w, w.x0 + 2 * i, w.y0 + 2 * j);
-    int found = 0;
-    while (found < count) {
+void EdgeRingTracker::pick_peaks(const Window& w, int nx, Peaks& peaks) const {
+    // The best grid scores that keep `apart` from each other, best first.
+    const std::size_t n = grid_.size();
+    peaks.found = 0;
+    while (peaks.found < Peaks::kMost) {
         double top = -1;
         std::size_t at = n;
         for (std::size_t k = 0; k < n; ++k) {
             if (!(grid_[k] > top)) continue;
             const double x = w.x0 + 2.0 * (k % nx), y = w.y0 + 2.0 * (k / nx);
             bool near = false;
-            for (int f = 0; f < found && !near; ++f) near = std::hypot(x - out[f].x, y - out[f].y) < apart;
+            for (int f = 0; f < peaks.found && !near; ++f)
+                near = std::hypot(x - peaks.at[f].x, y - peaks.at[f].y) < peaks.apart;
             if (near) continue;
             top = grid_[k];
             at = k;
         }
         if (at == n) break;
-        ConvMatch& m = out[found++];
+        ConvMatch& m = peaks.at[static_cast<std::size_t>(peaks.found++)];
         m.valid = true;
         m.x = w.x0 + 2.0 * (at % nx);
         m.y = w.y0 + 2.0 * (at / nx);
         m.score = top / reference_;
     }
-    return found;
 }
 
-int EdgeRingTracker::peaks(const ImageView& image, double px, double py, double half_window, double apart,
-                           ConvMatch* out, int count) const {
-    if (dx_.empty() || !(reference_ > 0) || image.empty() || count <= 0) return 0;
-    if (image.format == PixelFormat::Gray8) return peaks_impl(image.as8(), px, py, half_window, apart, out, count);
-    return peaks_impl(image.as16(), px, py, half_window, apart, out, count);
-}
-
-ConvMatch EdgeRingTracker::match(const ImageView& image, double px, double py, double half_window) const {
+ConvMatch EdgeRingTracker::match(const ImageView& image, double px, double py, double half_window,
+                                 Peaks* peaks) const {
+    if (peaks) peaks->found = 0;
     if (dx_.empty() || !(reference_ > 0) || image.empty()) return {};
-    if (image.format == PixelFormat::Gray8) return match_impl(image.as8(), px, py, half_window);
-    return match_impl(image.as16(), px, py, half_window);
+    if (image.format == PixelFormat::Gray8) return match_impl(image.as8(), px, py, half_window, peaks);
+    return match_impl(image.as16(), px, py, half_window, peaks);
 }
 
 }  // namespace whycomb

@@ -783,18 +783,21 @@ struct Tracker::Impl {
         if (fusion && lost && p.max_speed > 0)
             half = std::min(kLostNearRadii * r, p.max_speed * r * (1 + 0.5 * s.lost_frames) + 2.0);
         if (fusion && lost) needed = std::min(1.0, p.min_correlation + kFaintReacquireMargin);
-        ConvMatch m = fusion && s.edge.initialised() ? s.edge.match(img, px, py, half)
-                                                     : s.conv.match(img, px, py, half);
         // Where the last frames' faint edges went (edge_chains.h); not after a cut, where the
-        // old position says little.
+        // old position says little. The window's peaks start new chains.
+        const bool chained = fusion && lost && !s.cut && s.edge.initialised() && p.max_speed > 0;
+        EdgeRingTracker::Peaks peaks;
+        peaks.apart = r;
+        ConvMatch m = fusion && s.edge.initialised() ? s.edge.match(img, px, py, half, chained ? &peaks : nullptr)
+                                                     : s.conv.match(img, px, py, half);
         int steady = -1;
-        if (fusion && lost && !s.cut && s.edge.initialised() && p.max_speed > 0) {
+        if (chained) {
             s.chains.follow(s.edge, img, result.frame, r);
             for (int i = 0; i < s.chains.size(); ++i) {
                 const EdgeChains::Hit& h = s.chains.last(i);
                 if (h.frame == result.frame) s.chains.set_print(i, print_correlation(s, img, ConvMatch{true, h.x, h.y, h.score}));
             }
-            s.chains.seed(s.edge, img, result.frame, px, py, half, r);
+            s.chains.seed(peaks, result.frame, r);
             steady = s.chains.steady(result.frame, r);
         } else {
             s.chains.clear();

@@ -43,6 +43,15 @@ struct HiddenWalk {
     }
 };
 
+// Follows the chains into frame f and starts new ones on the peaks of the window of nine radii
+// around (x, kY), as the tracker does around a lost marker.
+void seed(EdgeChains& chains, const EdgeRingTracker& edge, const Image8& img, int f, double x) {
+    EdgeRingTracker::Peaks peaks;
+    peaks.apart = kRadius;
+    edge.match(img.view(), x, kY, 9 * kRadius, &peaks);
+    chains.seed(peaks, f, kRadius);
+}
+
 }  // namespace
 
 // She walks on at 2 px a frame under the worker: the chain on her rim is steady within a few
@@ -64,7 +73,7 @@ TEST(EdgeChains, TheEdgeThatWalksOnSteadilyIsTheHiddenMarker) {
             EXPECT_GT(edge.match(img.view(), 190, kY - 55, 2).score, 0.15) << "the look-alikes must be followed";
         }
         chains.follow(edge, img.view(), f, kRadius);
-        chains.seed(edge, img.view(), f, 120, kY, 9 * kRadius, kRadius);
+        seed(chains, edge, img, f, 120);
         const int i = chains.steady(f, kRadius);
         if (i < 0) continue;
         if (steady_from < 0) steady_from = f;
@@ -87,7 +96,7 @@ TEST(EdgeChains, NothingIsSteadyWhereNothingWalks) {
     for (int f = 1; f <= 30; ++f) {
         const Image8 img = scene.frame(x, true);
         chains.follow(edge, img.view(), f, kRadius);
-        chains.seed(edge, img.view(), f, x, kY, 9 * kRadius, kRadius);
+        seed(chains, edge, img, f, x);
         EXPECT_LT(chains.steady(f, kRadius), 0) << "frame " << f;
     }
     EXPECT_FALSE(chains.empty()) << "the edges are followed all the same";
@@ -111,7 +120,7 @@ TEST(EdgeChains, AClearerEdgeAroundHoldsOffAFaintWalker) {
             EXPECT_GT(edge.match(img.view(), 190, kY - 55, 2).score, edge.match(img.view(), x, kY, 2).score);
         }
         chains.follow(edge, img.view(), f, kRadius);
-        chains.seed(edge, img.view(), f, 120, kY, 9 * kRadius, kRadius);
+        seed(chains, edge, img, f, 120);
         EXPECT_LT(chains.steady(f, kRadius), 0) << "frame " << f;
     }
 }

@@ -40,10 +40,9 @@ public:
     // it in `frame`; one not found there for more than kMaxMisses frames in a row is dropped.
     // `radius` is the marker's, px.
     void follow(const EdgeRingTracker& edge, const ImageView& image, std::uint64_t frame, double radius);
-    // Starts chains on the best edges in the square window of half-size `half` around (px, py)
-    // that no chain follows yet.
-    void seed(const EdgeRingTracker& edge, const ImageView& image, std::uint64_t frame, double px, double py,
-              double half, double radius);
+    // Starts chains on the best edges of a window (EdgeRingTracker::match(), its peaks a
+    // radius apart) that no chain follows yet.
+    void seed(const EdgeRingTracker::Peaks& peaks, std::uint64_t frame, double radius);
     // The chain found in `frame` that walks steadily and scores best of those found in it, or -1.
     int steady(std::uint64_t frame, double radius) const;
     // Keeps chain i alone (it becomes chain 0).
@@ -63,7 +62,6 @@ public:
 
 private:
     static constexpr int kMaxChains = 8;
-    static constexpr int kSeedsPerFrame = 4;
     static constexpr int kMaxMisses = 2;
 
     struct Chain {
@@ -79,7 +77,6 @@ private:
     };
     std::array<Chain, kMaxChains> chains_;
     int count_ = 0;
-    std::array<ConvMatch, kSeedsPerFrame> seeds_;
 };
 
 }  // namespace whycomb

@@ -15,6 +15,7 @@
 #include "whycomb/detection.h"
 #include "whycomb/image_view.h"
 
+#include <array>
 #include <vector>
 
 namespace whycomb {
@@ -32,15 +33,18 @@ public:
     void reserve(double half_window);
 
     // Best ring position within the square window of half-size `half_window` around (px, py);
-    // score = fraction of the reference edge strength found there (about 0..1).
-    ConvMatch match(const ImageView& image, double px, double py, double half_window) const;
-
-    // The best ring positions on a 2-px grid in that window, each at least `apart` px from a
-    // better one, best first: up to `count` into `out`; returns how many. A faint edge scores
-    // no higher than the comb's ring-shaped cells, so one best match cannot tell which is the
-    // marker; the tracker follows several and sees which walks (edge_chains.h).
-    int peaks(const ImageView& image, double px, double py, double half_window, double apart, ConvMatch* out,
-              int count) const;
+    // score = fraction of the reference edge strength found there (about 0..1). With `peaks`,
+    // also the best positions of its 2-px grid, each at least `peaks->apart` px from a better
+    // one, best first: a faint edge scores no higher than the comb's ring-shaped cells, so one
+    // best match cannot tell which is the marker; the tracker follows several and sees which
+    // walks (edge_chains.h).
+    struct Peaks {
+        static constexpr int kMost = 4;
+        double apart = 0;
+        std::array<ConvMatch, kMost> at;
+        int found = 0;
+    };
+    ConvMatch match(const ImageView& image, double px, double py, double half_window, Peaks* peaks = nullptr) const;
 
 private:
     // The window's positions and the region of the gradient that its ring positions read.
@@ -52,10 +56,8 @@ private:
     bool take_gradient(const ImageViewT<Pixel>& img, double px, double py, double half, Window& w) const;
     double ring_score(const Window& w, int x, int y) const;  // before the division by reference_
     template <class Pixel>
-    ConvMatch match_impl(const ImageViewT<Pixel>& img, double px, double py, double half) const;
-    template <class Pixel>
-    int peaks_impl(const ImageViewT<Pixel>& img, double px, double py, double half, double apart, ConvMatch* out,
-                   int count) const;
+    ConvMatch match_impl(const ImageViewT<Pixel>& img, double px, double py, double half, Peaks* peaks) const;
+    void pick_peaks(const Window& w, int nx, Peaks& peaks) const;  // from grid_
 
     Ellipse shape_;
     int reach_ = 0;
@@ -65,7 +67,7 @@ private:
     // Scratch of match(), kept so that tracking allocates nothing per frame.
     mutable std::vector<float> gx_, gy_;
     mutable std::vector<std::ptrdiff_t> offsets_;
-    mutable std::vector<double> grid_;  // peaks()' grid scores
+    mutable std::vector<double> grid_;  // the grid's scores, when peaks are asked for
 };
 
 }  // namespace whycomb
