@@ -14,6 +14,7 @@ constexpr double kSteadyRadii = 0.5;    // how far it walked over its last kStea
 constexpr double kStraightness = 0.85;  // that walk over the length of its steps
 constexpr int kRivalHits = 3;           // hits a chain needs to outscore a steady one
 constexpr double kMinPrint = 0.0;       // print correlation of each of a steady chain's last hits
+constexpr double kSameEdgePx = 1.0;     // two chains' matches this close are the same edge
 
 }  // namespace
 
@@ -31,6 +32,14 @@ void EdgeChains::follow(const EdgeRingTracker& edge, const ImageView& image, std
         Chain c = chains_[static_cast<std::size_t>(i)];
         const ConvMatch m = edge.match(image, c.x + c.vx, c.y + c.vy, step + 1.0);
         const double moved = m.valid ? std::hypot(m.x - c.x, m.y - c.y) : 0.0;
+        // Two chains that reach the same edge are one: the younger goes, so that it neither
+        // takes a place a new edge needs nor, scoring over its shorter past, outscores the other.
+        bool joined = false;
+        for (int j = 0; j < kept && m.valid && !joined; ++j) {
+            const Chain& o = chains_[static_cast<std::size_t>(j)];
+            joined = o.misses == 0 && o.last().frame == frame && std::hypot(o.x - m.x, o.y - m.y) < kSameEdgePx;
+        }
+        if (joined) continue;
         if (m.valid && m.score >= kMinScore && moved <= step * (1 + c.misses) + 1.0) {
             // Velocity from the step since the chain was last found, smoothed.
             c.vx = 0.5 * c.vx + 0.5 * (m.x - c.x) / (1 + c.misses);

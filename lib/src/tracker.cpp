@@ -74,6 +74,28 @@ namespace {
 constexpr int kCourtWindow = 4;        // frames over which the court must walk (court_flow.h)
 constexpr int kCourtDriftWindow = 12;  // frames over which it must not drift off (drift())
 
+// The last offsets of a held queen's patch from the held place (Impl::patch_leaves()).
+struct PatchOffsets {
+    static constexpr int kFrames = 4;
+    std::array<double, kFrames> dx{}, dy{};
+    int count = 0;
+    void add(double x, double y) {
+        dx[static_cast<std::size_t>(count % kFrames)] = x;
+        dy[static_cast<std::size_t>(count % kFrames)] = y;
+        ++count;
+    }
+    bool full() const { return count >= kFrames; }
+    // The length of their mean, px: an offset held one way, not a jitter about the place.
+    double mean_offset() const {
+        double sx = 0, sy = 0;
+        for (int k = 0; k < kFrames; ++k) {
+            sx += dx[static_cast<std::size_t>(k)];
+            sy += dy[static_cast<std::size_t>(k)];
+        }
+        return std::hypot(sx, sy) / kFrames;
+    }
+};
+
 // What a hold has seen of her court: its steps and the held place's moves, each summed frame
 // by frame, as a ring of the last kCourtDriftWindow + 1 sums, and whether they walked.
 struct CourtPath {
@@ -145,6 +167,8 @@ struct Slot {
     double body_across = 0;         // and across it (she turned under the cover), px
     CourtFlow court;                // her body and court around a held place (court_flow.h)
     CourtPath court_path;           // and how they moved in this hold
+    PatchOffsets patch_offsets;     // where her patch matched off the held place, last frames
+    bool patch_left = false;        // it kept off it one way: she may have walked off (patch_leaves())
     PositionBuffer trail;  // the last reported positions (the paper's position buffer)
     double gone_vx = 0, gone_vy = 0;  // its velocity when it was lost (trail.velocity()) ...
     double gone_speed_error = 0;      // ... and that velocity's standard error
@@ -659,10 +683,11 @@ struct Tracker::Impl {
             if (s.r.state == TrackState::Lost) s.trail.clear();
             else s.trail.push(s.r.x, s.r.y);
             result.markers.push_back(s.r);
-            // Held there, but her court says she may have left it (court_drifts(), court_led_far(),
-            // court_stays_off()).
+            // Held there, but her court or her patch says she may have left it (court_drifts(),
+            // court_led_far(), court_stays_off(), patch_leaves()).
             const double r = std::max(s.conv.shape().a, 2.0);
-            if (held_at_rest(s) && (court_drifts(s, r) || court_led_far(s, r) || court_stays_off(s, r))) {
+            if (held_at_rest(s) &&
+                (court_drifts(s, r) || court_led_far(s, r) || court_stays_off(s, r) || s.patch_left)) {
                 result.markers.back().state = TrackState::Lost;
                 result.markers.back().confidence = 0;
             }
@@ -893,6 +918,8 @@ struct Tracker::Impl {
             s.dipped_frames = 0;
             s.court.clear();
             s.court_path = {};
+            s.patch_offsets = {};
+            s.patch_left = false;
         }
         const double body_moved = std::hypot(body.x - s.hide_x, body.y - s.hide_y);
         const bool was_resting = trail_rests(s, r);
@@ -964,7 +991,15 @@ struct Tracker::Impl {
                 // hold's first frame, where it is her last position and not the mean.
                 const double body_step = std::hypot(body.x - px0, body.y - py0);
                 s.sliding_frames = resting && body_step >= kSlideRadii * r ? s.sliding_frames + 1 : 0;
-                if (resting) follow_court(s, img, r);
+                if (resting) {
+                    const double held_x = s.hide_x, held_y = s.hide_y;
+                    follow_court(s, img, r);
+                    if (s.hide_x != held_x || s.hide_y != held_y) s.patch_offsets = {};
+                    s.patch_offsets.add(body.x - s.hide_x, body.y - s.hide_y);
+                    if (patch_leaves(s, r)) s.patch_left = true;
+                } else {
+                    s.patch_offsets = {};
+                }
                 // Unless her court, seen around her all along, stands still: then the bee over her
                 // drags her surroundings and she rests on (`occluded` seed 62 with motion blur:
                 // given up for 11 frames while she rested with 9-46 % of her marker showing).
@@ -1117,6 +1152,19 @@ struct Tracker::Impl {
     bool court_stays_off(const Slot& s, double r) const {
         return s.court_path.drifted && s.court_path.strayed() >= kCourtWalkRadii * r;
     }
+    // Whether her patch, taken at the held place each frame, has matched off it one way over
+    // the last PatchOffsets::kFrames frames of a hold at rest, by kPatchOffRadii on average: the
+    // pile over a walking queen drags her patch after her by a pixel or so a frame, while
+    // workers crawling over a resting one jitter it about the held place. The slide test
+    // (kSlideRadii) misses such a walk-off when one frame's step falls short (`occluded` seed
+    // 118: held 8-16 px off her in frames 351-355, her patch 0.8-1.2 px off the held place
+    // towards her); she is still held, as for court_drifts(), but reported lost
+    // (docs/evaluation.md).
+    static bool patch_leaves(const Slot& s, double r) {
+        return s.patch_offsets.full() && s.patch_offsets.mean_offset() >= kPatchOffRadii * r;
+    }
+    static constexpr double kPatchOffRadii = 0.1;
+
     static constexpr double kCourtDriftRadii = 0.6;
     static constexpr double kCourtMaxStepRadii = 0.3;
     static constexpr double kCourtReserveScale = 1.25;  // room for a marker that grows a little

@@ -124,3 +124,50 @@ TEST(EdgeChains, AClearerEdgeAroundHoldsOffAFaintWalker) {
         EXPECT_LT(chains.steady(f, kRadius), 0) << "frame " << f;
     }
 }
+
+// An edge that walks into a still one: its chain reaches the same edge as the still one's, and
+// the two are one chain from then on (the younger goes), not two that take two of the places
+// new edges need.
+TEST(EdgeChains, TwoChainsThatReachTheSameEdgeAreOne) {
+    std::mt19937 rng{11};
+    const Canvas comb = textured(360, 200, rng, 2.0);
+    const double still_x = 150;
+    auto frame = [&](double walker_x) {
+        Canvas c = comb;
+        MarkerPose pose;
+        pose.radius = kRadius;
+        pose.y = kY;
+        pose.x = still_x;
+        draw_marker(c, pose, MarkerLook{}, 3);
+        if (walker_x - still_x >= 4) {  // closer, it has gone under the still one
+            pose.x = walker_x;
+            draw_marker(c, pose, MarkerLook{}, 3);
+        }
+        add_noise(c, 3, rng);
+        return to_image8(c);
+    };
+    EdgeRingTracker edge;
+    edge.init(Ellipse{still_x, kY, kRadius, kRadius, 0}, frame(still_x).view());
+    ASSERT_TRUE(edge.initialised());
+    EdgeChains chains;
+    int on_still = 0;
+    for (int f = 1; f <= 10; ++f) {
+        const Image8 img = frame(still_x + 17 - 3.5 * (f - 1));
+        chains.follow(edge, img.view(), f, kRadius);
+        seed(chains, edge, img, f, still_x);
+        on_still = 0;
+        for (int i = 0; i < chains.size(); ++i) {
+            if (std::hypot(chains.last(i).x - still_x, chains.last(i).y - kY) < 2.0) ++on_still;
+        }
+        if (f == 1) {
+            ASSERT_EQ(chains.size(), 4) << "the still edge, the walker and two comb edges";
+            bool walker_followed = false;
+            for (int i = 0; i < chains.size(); ++i) {
+                walker_followed = walker_followed || std::hypot(chains.last(i).x - still_x - 17, chains.last(i).y - kY) < 2.0;
+            }
+            ASSERT_TRUE(walker_followed) << "both edges must be followed for this test to mean anything";
+        }
+        EXPECT_LE(on_still, 1) << "frame " << f;
+    }
+    EXPECT_EQ(on_still, 1);
+}

@@ -958,6 +958,34 @@ TEST(Tracker, AHeldQueenWhoseCourtStaysOffIsReportedLost) {
     EXPECT_EQ(back, 7) << "taken back where her marker shows";
 }
 
+// `occluded` seed 110: the queen is held at rest under a pile from frame 212, her marker hidden,
+// and walks off under it at about a pixel a frame. The held place was reported 6.3-9.0 px off
+// her in frames 215-223 (seven reports beyond 7 px): her patch, taken at the held place each
+// frame, matched off it on her side (1.4 px on average over frames 212-215, a radius is
+// 11 px), but its steps fell short of the slide test. Once it has kept off one way by a tenth
+// of a radius over four frames she is still held, but reported lost; she is taken back where
+// her marker shows (frame 224).
+TEST(Tracker, AHeldQueenWhosePatchKeepsOffTheHeldPlaceIsReportedLost) {
+    synth::HiveConfig cfg = synth::preset_config(synth::HivePreset::Occluded);
+    cfg.seed = 110;
+    Tracker fusion;
+    int withheld = 0, back = 0;
+    ASSERT_NO_FATAL_FAILURE(replay_hive(cfg, fusion, 150, 200, 232, [&](int f, const synth::FrameTruth& truth, const MarkerResult& m) {
+        if (f >= 215 && f <= 223) {
+            EXPECT_LT(truth.visible, 0.15) << "frame " << f << ": her marker must be hidden for this test to mean anything";
+        }
+        if (m.state == TrackState::Lost) {
+            if (f >= 215 && f <= 223) ++withheld;
+            return;
+        }
+        const double error = std::hypot(m.x - truth.x, m.y - truth.y);
+        EXPECT_LT(error, 7.0) << "frame " << f;
+        if (f >= 224 && error < 1.0) ++back;
+    }));
+    EXPECT_EQ(withheld, 9);
+    EXPECT_EQ(back, 9) << "taken back where her marker shows";
+}
+
 // `occluded` seed 70: the queen rests from frame 846 on while a worker crawls over her and
 // then off her, 95 % of her marker hidden from frame 854. The edge kernel's faint match (0.24)
 // went with the worker, 1.3 px from where she rested and then 5.7 px (0.54 radii), each step
