@@ -1157,9 +1157,9 @@ struct Tracker::Impl {
     // pile over a walking queen drags her patch after her by a pixel or so a frame, while
     // workers crawling over a resting one jitter it about the held place. The slide test
     // (kSlideRadii) misses such a walk-off when one frame's step falls short (`occluded` seed
-    // 118: held 8-16 px off her in frames 351-355, her patch 0.8-1.2 px off the held place
-    // towards her); she is still held, as for court_drifts(), but reported lost
-    // (docs/evaluation.md).
+    // 118: held 8-16 px off her in frames 351-355, her patch 0.9-1.5 px off the held place on
+    // her side, 0.91 px in frame 353; reported lost from frame 352 now). She is still held, as
+    // for court_drifts(), but reported lost (docs/evaluation.md).
     static bool patch_leaves(const Slot& s, double r) {
         return s.patch_offsets.full() && s.patch_offsets.mean_offset() >= kPatchOffRadii * r;
     }
