@@ -34,10 +34,12 @@ void EdgeChains::follow(const EdgeRingTracker& edge, const ImageView& image, std
         const double moved = m.valid ? std::hypot(m.x - c.x, m.y - c.y) : 0.0;
         // Two chains that reach the same edge are one: the younger goes, so that it neither
         // takes a place a new edge needs nor, scoring over its shorter past, outscores the other.
+        // (A chain kept before this one was followed in this frame: found there when it has no
+        // miss, and then at its last hit.)
         bool joined = false;
         for (int j = 0; j < kept && m.valid && !joined; ++j) {
             const Chain& o = chains_[static_cast<std::size_t>(j)];
-            joined = o.misses == 0 && o.last().frame == frame && std::hypot(o.x - m.x, o.y - m.y) < kSameEdgePx;
+            joined = o.misses == 0 && std::hypot(o.x - m.x, o.y - m.y) < kSameEdgePx;
         }
         if (joined) continue;
         if (m.valid && m.score >= kMinScore && moved <= step * (1 + c.misses) + 1.0) {
