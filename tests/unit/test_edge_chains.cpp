@@ -15,6 +15,15 @@ namespace {
 
 constexpr double kRadius = 11, kY = 100;
 
+// A marker of kRadius at (x, y), face on, as the scenes below draw it.
+void draw_marker_at(Canvas& c, double x, double y) {
+    MarkerPose pose;
+    pose.radius = kRadius;
+    pose.x = x;
+    pose.y = y;
+    draw_marker(c, pose, MarkerLook{}, 3);
+}
+
 // A 22-px marker on a blurred comb texture, its middle band hidden under a worker lying along
 // it, 22 px wide: only slivers of its rim show above and below the bee (edge score 0.32, under
 // what takes a lost marker back). Two look-alikes rest 55 px off her path, mostly hidden under
@@ -26,15 +35,9 @@ struct HiddenWalk {
 
     Image8 frame(double queen_x, bool covered) {
         Canvas c = comb;
-        MarkerPose pose;
-        pose.radius = kRadius;
-        pose.y = kY;
-        pose.x = queen_x;
-        draw_marker(c, pose, MarkerLook{}, 3);
+        draw_marker_at(c, queen_x, kY);
         for (double ly : {kY - 55, kY + 55}) {
-            pose.x = 190;
-            pose.y = ly;
-            draw_marker(c, pose, MarkerLook{}, 3);
+            draw_marker_at(c, 190, ly);
             draw_bee(c, 190 + look_alike_shown, ly, 60, 24, 0);
         }
         if (covered) draw_bee(c, queen_x + 4, kY, 70, 22, 0);
@@ -134,15 +137,8 @@ TEST(EdgeChains, TwoChainsThatReachTheSameEdgeAreOne) {
     const double still_x = 150;
     auto frame = [&](double walker_x) {
         Canvas c = comb;
-        MarkerPose pose;
-        pose.radius = kRadius;
-        pose.y = kY;
-        pose.x = still_x;
-        draw_marker(c, pose, MarkerLook{}, 3);
-        if (walker_x - still_x >= 4) {  // closer, it has gone under the still one
-            pose.x = walker_x;
-            draw_marker(c, pose, MarkerLook{}, 3);
-        }
+        draw_marker_at(c, still_x, kY);
+        if (walker_x - still_x >= 4) draw_marker_at(c, walker_x, kY);  // closer, it has gone under the still one
         add_noise(c, 3, rng);
         return to_image8(c);
     };
